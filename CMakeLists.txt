@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.22)
+project(hvi VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HVI_WERROR "Treat warnings as errors" ON)
+option(HVI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HVI_NATIVE "Optimise for the build machine (-march=native)" OFF)
+option(HVI_BENCH "Build the Google Benchmarks in bench/" ON)
+
+include(cmake/HviOptions.cmake)
+include(cmake/HviDependencies.cmake)
+
+add_subdirectory(core)
+add_subdirectory(dsp)
+add_subdirectory(locate)
+add_subdirectory(sim)
+add_subdirectory(apps)
+
+enable_testing()
+add_subdirectory(tests)
+if(HVI_BENCH)
+  add_subdirectory(bench)
+endif()

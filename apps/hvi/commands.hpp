@@ -1,0 +1,20 @@
+#pragma once
+// Each subcommand registers itself on the app and returns the function that runs
+// it once arguments are parsed. A runner returns the exit code; InputError
+// propagates to main, which prints one line and exits 2.
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace hvi::app {
+
+using Runner = std::function<int()>;
+
+Runner add_dispersion(CLI::App& app);
+Runner add_pick(CLI::App& app);
+Runner add_analyze(CLI::App& app);
+Runner add_locate(CLI::App& app);
+Runner add_simulate(CLI::App& app);
+Runner add_run(CLI::App& app);
+
+}  // namespace hvi::app

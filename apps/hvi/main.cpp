@@ -1,0 +1,49 @@
+// hvi: from a hypervelocity impact (simulated or measured) to a located spot.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "apps/hvi/commands.hpp"
+#include "core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"hvi: hypervelocity impact simulation, wave analysis and impact location"};
+  app.require_subcommand(1);
+  std::vector<std::pair<CLI::App*, hvi::app::Runner>> commands;
+  auto add = [&](hvi::app::Runner (*make)(CLI::App&)) {
+    const auto before = app.get_subcommands({}).size();
+    auto runner = make(app);
+    commands.emplace_back(app.get_subcommands({}).at(before), std::move(runner));
+  };
+  add(hvi::app::add_dispersion);
+  add(hvi::app::add_pick);
+  add(hvi::app::add_analyze);
+  add(hvi::app::add_locate);
+  add(hvi::app::add_simulate);
+  add(hvi::app::add_run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    fmt::print(stderr, "hvi: error: {}\n", e.what());
+    return 2;
+  }
+  try {
+    for (auto& [sub, run] : commands)
+      if (sub->parsed()) return run();
+    return 1;
+  } catch (const hvi::InputError& e) {
+    fmt::print(stderr, "hvi: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "hvi: internal error: {}\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,26 @@
+# Every dependency comes from a Debian 12 package (scripts/install-deps.sh).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(Ceres REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(GTest REQUIRED)
+if(HVI_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+# HDF5's CMake config exposes variables, not a target: wrap them in one.
+add_library(hvi_hdf5 INTERFACE)
+target_include_directories(hvi_hdf5 SYSTEM INTERFACE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(hvi_hdf5 INTERFACE ${HDF5_LIBRARIES} ${HDF5_CXX_LIBRARIES})
+target_compile_definitions(hvi_hdf5 INTERFACE ${HDF5_DEFINITIONS})
+
+add_library(hvi_opencv INTERFACE)
+target_include_directories(hvi_opencv SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(hvi_opencv INTERFACE ${OpenCV_LIBS})

@@ -1,0 +1,37 @@
+#pragma once
+// Readers and writers for the file formats of DESIGN.md. Every reader rejects
+// bad input with an InputError naming the file and line: empty files, wrong
+// headers, ragged rows, non-numeric cells, NaN/Inf, non-uniform time columns,
+// duplicate ids. Every writer writes to a temporary name and renames, so an
+// interrupted or failed write leaves no half-written file.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace hvi::io {
+
+std::vector<Sensor> read_sensors(const std::filesystem::path& path);
+void write_sensors(const std::filesystem::path& path, const std::vector<Sensor>& sensors);
+
+// Traces by extension: .h5/.hdf5 (layout in README) or CSV otherwise.
+TraceSet read_traces(const std::filesystem::path& path);
+void write_traces(const std::filesystem::path& path, const TraceSet& traces);
+TraceSet read_traces_csv(const std::filesystem::path& path);
+void write_traces_csv(const std::filesystem::path& path, const TraceSet& traces);
+TraceSet read_traces_h5(const std::filesystem::path& path);
+void write_traces_h5(const std::filesystem::path& path, const TraceSet& traces);
+
+// Every trace id (with a ".top"/".bottom" suffix removed) must name a sensor.
+void check_traces_match_sensors(const TraceSet& traces, const std::vector<Sensor>& sensors,
+                                const std::filesystem::path& traces_path);
+
+// arrival_s is empty for a channel with no pick (its quality must then be 0).
+std::vector<Arrival> read_arrivals(const std::filesystem::path& path);
+void write_arrivals(const std::filesystem::path& path, const std::vector<Arrival>& arrivals);
+
+// The gauge id of a trace id: "s1.top" -> "s1", "s1" -> "s1".
+std::string gauge_id(const std::string& trace_id);
+
+}  // namespace hvi::io

@@ -1,0 +1,46 @@
+#pragma once
+// Material parameters of Table 1 of the paper (and the failure stresses of its
+// section 3.1), one TOML file per material in data/materials/<name>.toml. Keys
+// carry SI units. Every module reads the same file: dsp and locate need only
+// the elastic constants, sim needs all of it.
+#include <filesystem>
+#include <string>
+
+namespace hvi {
+
+struct Material {
+  std::string name;
+  // Shock EOS (Mie-Grueneisen, linear Us-up Hugoniot).
+  double density_kg_m3 = 0.0;       // rho0
+  double gruneisen = 0.0;           // Gamma0
+  double bulk_sound_speed_m_s = 0.0;  // c0, K = rho0 c0^2
+  double hugoniot_slope = 0.0;      // s in Us = c0 + s up
+  double reference_temperature_k = 0.0;  // T0
+  double specific_heat_j_kg_k = 0.0;     // Cv
+  // Steinberg-Guinan strength.
+  double shear_modulus_pa = 0.0;    // G0
+  double yield_stress_pa = 0.0;     // Y0
+  double max_yield_stress_pa = 0.0; // Ymax
+  double hardening_constant = 0.0;  // Theta (beta)
+  double hardening_exponent = 0.0;  // n
+  double dg_dp = 0.0;               // G'_p (dimensionless)
+  double dg_dt_pa_k = 0.0;          // G'_T
+  double dy_dp = 0.0;               // Y'_p (dimensionless)
+  double melt_temperature_k = 0.0;  // T_melt
+  // Principal tensile stress failure.
+  double failure_stress_pa = 0.0;
+
+  double bulk_modulus_pa() const { return density_kg_m3 * bulk_sound_speed_m_s * bulk_sound_speed_m_s; }
+  double poisson_ratio() const;
+  double longitudinal_speed_m_s() const;  // cL = sqrt((K + 4G/3) / rho0)
+  double shear_speed_m_s() const;         // cT = sqrt(G / rho0)
+  double plate_speed_m_s() const;         // S0 at low frequency: sqrt(E / (rho0 (1 - nu^2)))
+};
+
+// Reads data/materials/<name>.toml (see data_dir()); unknown names, unknown keys,
+// missing keys and impossible values (non-positive density, moduli, speeds,
+// nu outside (-1, 0.5)) are InputErrors naming the file and key.
+Material load_material(const std::string& name);
+Material read_material_file(const std::filesystem::path& path);
+
+}  // namespace hvi

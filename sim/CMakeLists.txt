@@ -1,0 +1,2 @@
+file(GLOB_RECURSE sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+hvi_add_module(sim SOURCES ${sim_sources} DEPS hvi::core Eigen3::Eigen OpenMP::OpenMP_CXX)

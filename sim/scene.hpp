@@ -1,0 +1,125 @@
+#pragma once
+// A scene deck (TOML) says what to simulate and which physics to run. Keys carry
+// SI units; `--set key=value` overrides any key by its dotted name; unknown keys
+// are errors. What the scene does not name is not run: the effects follow from
+// it (see effects()).
+#include <filesystem>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/material.hpp"
+
+namespace hvi::sim {
+
+enum class Shape { sphere, slab };
+enum class NearField { sph, none };
+enum class FarField { fe, none };
+enum class EosKind { shock, linear };
+enum class StrengthKind { steinberg_guinan, elastic_plastic, none };
+enum class FailureKind { principal_stress, none };
+
+struct ProjectileSpec {
+  Material material;
+  Shape shape = Shape::sphere;
+  double diameter_m = 0.0;   // sphere diameter, or slab lateral size
+  double thickness_m = 0.0;  // slab only
+  double velocity_m_s = 0.0;
+  double angle_deg = 0.0;    // from the plate normal (x), in the x-z plane
+};
+
+struct TargetSpec {
+  Material material;
+  double size_y_m = 0.0;
+  double size_z_m = 0.0;
+  double thickness_m = 0.0;
+};
+
+struct ResolutionSpec {
+  double sph_spacing_m = 0.0;
+  double fe_size_m = 0.0;
+  double smoothing_ratio = 1.3;  // h / particle spacing
+  double sph_region_y_m = 0.0;   // full extent of the SPH near field in y (0: whole target)
+  double sph_region_z_m = 0.0;
+};
+
+struct TimeSpec {
+  double end_s = 0.0;
+  double cfl = 0.3;
+  double snapshot_interval_s = 0.0;  // 0: no field snapshots
+  double gauge_rate_hz = 10e6;
+};
+
+struct PhysicsSpec {
+  NearField near_field = NearField::sph;
+  FarField far_field = FarField::fe;
+  EosKind eos = EosKind::shock;
+  StrengthKind strength = StrengthKind::steinberg_guinan;
+  FailureKind failure = FailureKind::principal_stress;
+  bool thermal = true;
+  double viscosity_alpha = 1.0;
+  double viscosity_beta = 2.0;
+  double artificial_stress = 0.3;  // Monaghan epsilon; 0 switches it off
+  bool xsph = false;
+  double xsph_epsilon = 0.5;
+  bool symmetry_y = true;   // mirror plane y = impact.y_m (half model)
+  bool symmetry_z = false;  // mirror plane z = impact.z_m (quarter model, normal impact)
+  bool lateral_periodic = false;  // flyer plate: the column's side faces are symmetry planes
+  bool absorbing_edges = false;   // FE: damping layer at the outer edges
+};
+
+// An in-plane sensor: strains are recorded at (y, z) on both faces.
+struct SensorSpec {
+  std::string id;
+  double y_m = 0.0;
+  double z_m = 0.0;
+};
+
+// A point probe inside the plate: pressure, density, velocity, stress histories.
+struct ProbeSpec {
+  std::string id;
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double z_m = 0.0;
+};
+
+// A prescribed normal force on the front face (pencil-lead break, low-velocity hit).
+struct ForcePulseSpec {
+  bool enabled = false;
+  double amplitude_n = 0.0;
+  double rise_s = 0.0;      // pencil-lead break: linear ramp then sudden release
+  std::string shape = "hann";  // "hann" (half-sine squared pulse) or "step-release"
+  double duration_s = 0.0;
+};
+
+struct ImpactSpec {
+  double y_m = 0.0;
+  double z_m = 0.0;
+};
+
+struct Scene {
+  std::filesystem::path file;
+  std::string name;
+  ProjectileSpec projectile;
+  TargetSpec target;
+  ResolutionSpec resolution;
+  TimeSpec time;
+  PhysicsSpec physics;
+  ImpactSpec impact;
+  ForcePulseSpec force;
+  std::vector<SensorSpec> sensors;
+  std::vector<ProbeSpec> probes;
+};
+
+// Reads a deck and applies overrides ("key=value", dotted names). Bad input is
+// an InputError naming the file (and line) or key.
+Scene load_scene(const std::filesystem::path& path,
+                 const std::vector<std::string>& overrides = {});
+
+// What runs, in the vocabulary of summary.json: "sph", "fe", "shock_eos" |
+// "linear_eos", "steinberg_guinan" | "elastic_plastic", "principal_stress_failure",
+// "thermal_softening", "force_pulse", "symmetry_y", ...
+std::vector<std::string> effects(const Scene& scene);
+
+}  // namespace hvi::sim

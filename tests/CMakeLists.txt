@@ -1,0 +1,39 @@
+# One test executable per module, from tests/<module>/*_test.cpp. Files named
+# *_heavy_test.cpp hold the long studies: they carry the ctest label "heavy" and
+# the default run (scripts/test.sh) leaves them out.
+include(GoogleTest)
+
+set(hvi_test_defs HVI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HVI_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                  HVI_EXE="$<TARGET_FILE:hvi>")
+
+function(hvi_add_tests module)
+  file(GLOB all CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  set(heavy ${all})
+  list(FILTER heavy INCLUDE REGEX "_heavy_test\\.cpp$")
+  set(light ${all})
+  list(FILTER light EXCLUDE REGEX "_heavy_test\\.cpp$")
+  foreach(kind light heavy)
+    if(NOT ${kind})
+      continue()
+    endif()
+    set(exe ${module}_tests)
+    if(kind STREQUAL heavy)
+      set(exe ${module}_heavy_tests)
+    endif()
+    add_executable(${exe} ${${kind}})
+    target_link_libraries(${exe} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
+    target_compile_definitions(${exe} PRIVATE ${hvi_test_defs})
+    add_dependencies(${exe} hvi)
+    set(labels ${module})
+    if(kind STREQUAL heavy)
+      list(APPEND labels heavy)
+    endif()
+    gtest_discover_tests(${exe} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  endforeach()
+endfunction()
+
+hvi_add_tests(core hvi::core)
+hvi_add_tests(dsp hvi::dsp)
+hvi_add_tests(locate hvi::locate)
+hvi_add_tests(sim hvi::sim)
+hvi_add_tests(e2e hvi::core)
