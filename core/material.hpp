@@ -11,26 +11,28 @@ namespace hvi {
 struct Material {
   std::string name;
   // Shock EOS (Mie-Grueneisen, linear Us-up Hugoniot).
-  double density_kg_m3 = 0.0;       // rho0
-  double gruneisen = 0.0;           // Gamma0
-  double bulk_sound_speed_m_s = 0.0;  // c0, K = rho0 c0^2
-  double hugoniot_slope = 0.0;      // s in Us = c0 + s up
+  double density_kg_m3 = 0.0;            // rho0
+  double gruneisen = 0.0;                // Gamma0
+  double bulk_sound_speed_m_s = 0.0;     // c0, K = rho0 c0^2
+  double hugoniot_slope = 0.0;           // s in Us = c0 + s up
   double reference_temperature_k = 0.0;  // T0
   double specific_heat_j_kg_k = 0.0;     // Cv
   // Steinberg-Guinan strength.
-  double shear_modulus_pa = 0.0;    // G0
-  double yield_stress_pa = 0.0;     // Y0
-  double max_yield_stress_pa = 0.0; // Ymax
-  double hardening_constant = 0.0;  // Theta (beta)
-  double hardening_exponent = 0.0;  // n
-  double dg_dp = 0.0;               // G'_p (dimensionless)
-  double dg_dt_pa_k = 0.0;          // G'_T
-  double dy_dp = 0.0;               // Y'_p (dimensionless)
-  double melt_temperature_k = 0.0;  // T_melt
+  double shear_modulus_pa = 0.0;     // G0
+  double yield_stress_pa = 0.0;      // Y0
+  double max_yield_stress_pa = 0.0;  // Ymax
+  double hardening_constant = 0.0;   // Theta (beta)
+  double hardening_exponent = 0.0;   // n
+  double dg_dp = 0.0;                // G'_p (dimensionless)
+  double dg_dt_pa_k = 0.0;           // G'_T
+  double dy_dp = 0.0;                // Y'_p (dimensionless)
+  double melt_temperature_k = 0.0;   // T_melt
   // Principal tensile stress failure.
   double failure_stress_pa = 0.0;
 
-  double bulk_modulus_pa() const { return density_kg_m3 * bulk_sound_speed_m_s * bulk_sound_speed_m_s; }
+  double bulk_modulus_pa() const {
+    return density_kg_m3 * bulk_sound_speed_m_s * bulk_sound_speed_m_s;
+  }
   double poisson_ratio() const;
   double longitudinal_speed_m_s() const;  // cL = sqrt((K + 4G/3) / rho0)
   double shear_speed_m_s() const;         // cT = sqrt(G / rho0)

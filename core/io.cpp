@@ -1,0 +1,286 @@
+#include "core/io.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <unordered_set>
+
+#include <H5Cpp.h>
+#include <fmt/format.h>
+
+#include "core/atomic_file.hpp"
+#include "core/csv.hpp"
+#include "core/error.hpp"
+
+namespace hvi::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Sampling is uniform when every step is within this fraction of the mean step;
+// the slack absorbs the rounding of times printed with ~9 significant digits.
+constexpr double kUniformTolerance = 1e-3;
+
+void check_id(const std::string& id, const std::string& where) {
+  if (id.empty()) throw InputError(where, "empty id");
+}
+
+std::string format_double(double v) {
+  return fmt::format("{:.10g}", v);
+}
+
+double uniform_step(const std::vector<double>& t, const std::string& file,
+                    const std::vector<std::size_t>& lines) {
+  if (t.size() < 2)
+    throw InputError(file, "expected at least 2 samples, got " + std::to_string(t.size()));
+  const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+  if (!(dt > 0.0)) throw InputError(file, "time column must increase");
+  for (std::size_t k = 1; k < t.size(); ++k) {
+    const double step = t[k] - t[k - 1];
+    if (std::abs(step - dt) > kUniformTolerance * dt) {
+      const std::string where = lines.empty() ? file : file + ":" + std::to_string(lines[k]);
+      throw InputError(
+          where, fmt::format("non-uniform sampling: step {:.6g} s, expected {:.6g} s", step, dt));
+    }
+  }
+  return dt;
+}
+
+void check_unique_trace_ids(const TraceSet& set, const std::string& file) {
+  std::unordered_set<std::string> seen;
+  for (const auto& t : set.traces) {
+    check_id(t.id, file);
+    if (!seen.insert(t.id).second) throw InputError(file, "duplicate trace id '" + t.id + "'");
+  }
+}
+
+bool has_extension(const fs::path& path, std::initializer_list<const char*> exts) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return std::any_of(exts.begin(), exts.end(), [&](const char* e) { return ext == e; });
+}
+
+}  // namespace
+
+std::string gauge_id(const std::string& trace_id) {
+  for (const char* suffix : {".top", ".bottom"}) {
+    const std::string s(suffix);
+    if (trace_id.size() > s.size() &&
+        trace_id.compare(trace_id.size() - s.size(), s.size(), s) == 0)
+      return trace_id.substr(0, trace_id.size() - s.size());
+  }
+  return trace_id;
+}
+
+std::vector<Sensor> read_sensors(const fs::path& path) {
+  const CsvTable table = read_csv(path);
+  expect_header(table, {"id", "y_m", "z_m"});
+  if (table.rows.empty()) throw InputError(table.file, "no sensors");
+  std::vector<Sensor> sensors;
+  std::unordered_set<std::string> ids;
+  for (const auto& row : table.rows) {
+    Sensor s{row.cells[0], parse_number(table, row, 1), parse_number(table, row, 2)};
+    const std::string where = table.file + ":" + std::to_string(row.line);
+    check_id(s.id, where);
+    if (!ids.insert(s.id).second) throw InputError(where, "duplicate sensor id '" + s.id + "'");
+    for (const auto& other : sensors)
+      if (std::hypot(other.y_m - s.y_m, other.z_m - s.z_m) < 1e-9)
+        throw InputError(where, "sensor '" + s.id + "' coincides with sensor '" + other.id + "'");
+    sensors.push_back(std::move(s));
+  }
+  return sensors;
+}
+
+void write_sensors(const fs::path& path, const std::vector<Sensor>& sensors) {
+  std::string text = "id,y_m,z_m\n";
+  for (const auto& s : sensors)
+    text += fmt::format("{},{},{}\n", s.id, format_double(s.y_m), format_double(s.z_m));
+  write_text(path, text);
+}
+
+TraceSet read_traces(const fs::path& path) {
+  if (has_extension(path, {".h5", ".hdf5"})) return read_traces_h5(path);
+  return read_traces_csv(path);
+}
+
+void write_traces(const fs::path& path, const TraceSet& traces) {
+  if (has_extension(path, {".h5", ".hdf5"}))
+    write_traces_h5(path, traces);
+  else
+    write_traces_csv(path, traces);
+}
+
+TraceSet read_traces_csv(const fs::path& path) {
+  const CsvTable table = read_csv(path);
+  if (table.header.empty() || table.header[0] != "time_s")
+    throw InputError(table.file, 1, "expected header 'time_s,<id>,...'");
+  if (table.header.size() < 2) throw InputError(table.file, 1, "no trace columns after time_s");
+  TraceSet set;
+  for (std::size_t c = 1; c < table.header.size(); ++c) set.traces.push_back({table.header[c], {}});
+  check_unique_trace_ids(set, table.file + ":1");
+  std::vector<double> time;
+  std::vector<std::size_t> lines;
+  time.reserve(table.rows.size());
+  for (auto& trace : set.traces) trace.samples.reserve(table.rows.size());
+  for (const auto& row : table.rows) {
+    time.push_back(parse_number(table, row, 0));
+    lines.push_back(row.line);
+    for (std::size_t c = 1; c < row.cells.size(); ++c)
+      set.traces[c - 1].samples.push_back(parse_number(table, row, c));
+  }
+  set.dt_s = uniform_step(time, table.file, lines);
+  set.t0_s = time.front();
+  return set;
+}
+
+void write_traces_csv(const fs::path& path, const TraceSet& set) {
+  std::string text = "time_s";
+  for (const auto& t : set.traces) text += "," + t.id;
+  text += "\n";
+  const std::size_t n = set.samples();
+  text.reserve(text.size() + n * (set.traces.size() + 1) * 14);
+  for (std::size_t k = 0; k < n; ++k) {
+    fmt::format_to(std::back_inserter(text), "{:.10g}", set.time(k));
+    for (const auto& t : set.traces)
+      fmt::format_to(std::back_inserter(text), ",{:.8g}", t.samples[k]);
+    text += '\n';
+  }
+  write_text(path, text);
+}
+
+// HDF5 layout (readable with h5py):
+//   /time_s        float64 [N]   sample times
+//   /ids           string  [M]   trace ids in column order
+//   /traces/<id>   float64 [N]   one dataset per trace
+//   attributes on /: t0_s, dt_s (float64)
+TraceSet read_traces_h5(const fs::path& path) {
+  const std::string file = path.string();
+  if (!fs::exists(path)) throw InputError(file, "cannot open file");
+  H5::Exception::dontPrint();
+  TraceSet set;
+  try {
+    H5::H5File h5(file, H5F_ACC_RDONLY);
+    auto read_vector = [&](const std::string& name) {
+      H5::DataSet ds = h5.openDataSet(name);
+      H5::DataSpace space = ds.getSpace();
+      if (space.getSimpleExtentNdims() != 1)
+        throw InputError(file, name + ": expected a 1-D dataset");
+      hsize_t n = 0;
+      space.getSimpleExtentDims(&n);
+      std::vector<double> v(n);
+      if (n) ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
+      return v;
+    };
+    const std::vector<double> time = read_vector("/time_s");
+    H5::DataSet ids_ds = h5.openDataSet("/ids");
+    hsize_t m = 0;
+    ids_ds.getSpace().getSimpleExtentDims(&m);
+    std::vector<char*> raw(m, nullptr);
+    H5::StrType str_type(H5::PredType::C_S1, H5T_VARIABLE);
+    if (m) ids_ds.read(raw.data(), str_type);
+    std::vector<std::string> ids;
+    for (char* s : raw) {
+      ids.emplace_back(s ? s : "");
+      std::free(s);
+    }
+    if (ids.empty()) throw InputError(file, "no traces in /ids");
+    for (const auto& id : ids) {
+      check_id(id, file + ": /ids");
+      set.traces.push_back({id, read_vector("/traces/" + id)});
+      if (set.traces.back().samples.size() != time.size())
+        throw InputError(file, "/traces/" + id + ": expected " + std::to_string(time.size()) +
+                                   " samples like /time_s");
+    }
+    set.dt_s = uniform_step(time, file, {});
+    set.t0_s = time.front();
+  } catch (const H5::Exception& e) {
+    throw InputError(file, "not an hvi traces HDF5 file (" + e.getDetailMsg() + ")");
+  }
+  check_unique_trace_ids(set, file);
+  for (const auto& t : set.traces)
+    for (std::size_t k = 0; k < t.samples.size(); ++k)
+      if (!std::isfinite(t.samples[k]))
+        throw InputError(file,
+                         "/traces/" + t.id + "[" + std::to_string(k) + "]: not a finite number");
+  return set;
+}
+
+void write_traces_h5(const fs::path& path, const TraceSet& set) {
+  write_atomically(path, [&](const fs::path& tmp) {
+    H5::Exception::dontPrint();
+    H5::H5File h5(tmp.string(), H5F_ACC_TRUNC);
+    const hsize_t n = set.samples();
+    auto write_vector = [&](H5::H5Location& where, const std::string& name, const double* data) {
+      H5::DataSpace space(1, &n);
+      H5::DataSet ds = where.createDataSet(name, H5::PredType::IEEE_F64LE, space);
+      ds.write(data, H5::PredType::NATIVE_DOUBLE);
+    };
+    std::vector<double> time(n);
+    for (hsize_t k = 0; k < n; ++k) time[k] = set.time(k);
+    write_vector(h5, "time_s", time.data());
+    const hsize_t m = set.traces.size();
+    std::vector<const char*> ids;
+    for (const auto& t : set.traces) ids.push_back(t.id.c_str());
+    H5::StrType str_type(H5::PredType::C_S1, H5T_VARIABLE);
+    H5::DataSpace id_space(1, &m);
+    h5.createDataSet("ids", str_type, id_space).write(ids.data(), str_type);
+    H5::Group group = h5.createGroup("traces");
+    for (const auto& t : set.traces) write_vector(group, t.id, t.samples.data());
+    H5::DataSpace scalar;
+    h5.openGroup("/")
+        .createAttribute("t0_s", H5::PredType::IEEE_F64LE, scalar)
+        .write(H5::PredType::NATIVE_DOUBLE, &set.t0_s);
+    h5.openGroup("/")
+        .createAttribute("dt_s", H5::PredType::IEEE_F64LE, scalar)
+        .write(H5::PredType::NATIVE_DOUBLE, &set.dt_s);
+  });
+}
+
+void check_traces_match_sensors(const TraceSet& traces, const std::vector<Sensor>& sensors,
+                                const fs::path& traces_path) {
+  std::set<std::string> ids;
+  for (const auto& s : sensors) ids.insert(s.id);
+  for (const auto& t : traces.traces)
+    if (!ids.count(gauge_id(t.id)))
+      throw InputError(traces_path.string(),
+                       "trace '" + t.id + "' names no sensor in the sensors file");
+}
+
+std::vector<Arrival> read_arrivals(const fs::path& path) {
+  const CsvTable table = read_csv(path);
+  expect_header(table, {"id", "arrival_s", "quality"});
+  if (table.rows.empty()) throw InputError(table.file, "no arrivals");
+  std::vector<Arrival> arrivals;
+  std::unordered_set<std::string> ids;
+  for (const auto& row : table.rows) {
+    const std::string where = table.file + ":" + std::to_string(row.line);
+    Arrival a;
+    a.id = row.cells[0];
+    check_id(a.id, where);
+    if (!ids.insert(a.id).second) throw InputError(where, "duplicate arrival id '" + a.id + "'");
+    a.quality = parse_number(table, row, 2);
+    if (a.quality < 0.0 || a.quality > 1.0)
+      throw InputError(where, "column 'quality': expected a number in [0, 1]");
+    if (row.cells[1].empty()) {
+      if (a.quality != 0.0)
+        throw InputError(where, "column 'arrival_s' is empty (no pick): quality must be 0");
+    } else {
+      a.arrival_s = parse_number(table, row, 1);
+    }
+    arrivals.push_back(std::move(a));
+  }
+  return arrivals;
+}
+
+void write_arrivals(const fs::path& path, const std::vector<Arrival>& arrivals) {
+  std::string text = "id,arrival_s,quality\n";
+  for (const auto& a : arrivals)
+    text += fmt::format("{},{},{:.4f}\n", a.id, a.arrival_s ? format_double(*a.arrival_s) : "",
+                        a.quality);
+  write_text(path, text);
+}
+
+}  // namespace hvi::io

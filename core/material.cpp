@@ -1,0 +1,118 @@
+#include "core/material.hpp"
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include <toml++/toml.h>
+
+#include "core/data_path.hpp"
+#include "core/error.hpp"
+
+namespace hvi {
+
+double Material::poisson_ratio() const {
+  const double k = bulk_modulus_pa();
+  const double g = shear_modulus_pa;
+  return (3.0 * k - 2.0 * g) / (2.0 * (3.0 * k + g));
+}
+
+double Material::longitudinal_speed_m_s() const {
+  return std::sqrt((bulk_modulus_pa() + 4.0 * shear_modulus_pa / 3.0) / density_kg_m3);
+}
+
+double Material::shear_speed_m_s() const {
+  return std::sqrt(shear_modulus_pa / density_kg_m3);
+}
+
+double Material::plate_speed_m_s() const {
+  const double nu = poisson_ratio();
+  const double youngs = 2.0 * shear_modulus_pa * (1.0 + nu);
+  return std::sqrt(youngs / (density_kg_m3 * (1.0 - nu * nu)));
+}
+
+namespace {
+
+struct Field {
+  double Material::*member;
+  bool positive;  // must be > 0; otherwise any finite value
+};
+
+const std::map<std::string, Field>& fields() {
+  static const std::map<std::string, Field> table = {
+      {"density_kg_m3", {&Material::density_kg_m3, true}},
+      {"gruneisen", {&Material::gruneisen, true}},
+      {"bulk_sound_speed_m_s", {&Material::bulk_sound_speed_m_s, true}},
+      {"hugoniot_slope", {&Material::hugoniot_slope, true}},
+      {"reference_temperature_k", {&Material::reference_temperature_k, true}},
+      {"specific_heat_j_kg_k", {&Material::specific_heat_j_kg_k, true}},
+      {"shear_modulus_pa", {&Material::shear_modulus_pa, true}},
+      {"yield_stress_pa", {&Material::yield_stress_pa, true}},
+      {"max_yield_stress_pa", {&Material::max_yield_stress_pa, true}},
+      {"hardening_constant", {&Material::hardening_constant, false}},
+      {"hardening_exponent", {&Material::hardening_exponent, false}},
+      {"dg_dp", {&Material::dg_dp, false}},
+      {"dg_dt_pa_k", {&Material::dg_dt_pa_k, false}},
+      {"dy_dp", {&Material::dy_dp, false}},
+      {"melt_temperature_k", {&Material::melt_temperature_k, true}},
+      {"failure_stress_pa", {&Material::failure_stress_pa, true}},
+  };
+  return table;
+}
+
+std::string where(const std::filesystem::path& path, const toml::node& node) {
+  return path.string() + ":" + std::to_string(node.source().begin.line);
+}
+
+}  // namespace
+
+Material read_material_file(const std::filesystem::path& path) {
+  toml::table doc;
+  try {
+    doc = toml::parse_file(path.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(path.string(), e.source().begin.line, std::string(e.description()));
+  }
+  Material m;
+  m.name = path.stem().string();
+  std::map<std::string, bool> seen;
+  for (const auto& [key, node] : doc) {
+    const std::string k(key.str());
+    if (k == "name") {
+      const auto name = node.value<std::string>();
+      if (!name || name->empty())
+        throw InputError(where(path, node), "key 'name': expected a non-empty string");
+      m.name = *name;
+      continue;
+    }
+    const auto it = fields().find(k);
+    if (it == fields().end()) throw InputError(where(path, node), "unknown key '" + k + "'");
+    const auto value = node.value<double>();
+    if (!value || !std::isfinite(*value))
+      throw InputError(where(path, node), "key '" + k + "': expected a finite number");
+    if (it->second.positive && *value <= 0.0)
+      throw InputError(where(path, node), "key '" + k + "': expected a positive number");
+    m.*(it->second.member) = *value;
+    seen[k] = true;
+  }
+  for (const auto& [k, field] : fields())
+    if (!seen.count(k)) throw InputError(path.string(), "missing key '" + k + "'");
+  if (m.max_yield_stress_pa < m.yield_stress_pa)
+    throw InputError(path.string(), "max_yield_stress_pa must not be below yield_stress_pa");
+  const double nu = m.poisson_ratio();
+  if (!(nu > -1.0 && nu < 0.5))
+    throw InputError(path.string(), "impossible elastic constants: Poisson ratio " +
+                                        std::to_string(nu) + " outside (-1, 0.5)");
+  return m;
+}
+
+Material load_material(const std::string& name) {
+  if (name.empty() || name.find_first_of("/\\.") != std::string::npos)
+    throw InputError("material", "'" + name + "' is not a material name (see data/materials/)");
+  const auto path = data_dir() / "materials" / (name + ".toml");
+  if (!std::filesystem::exists(path))
+    throw InputError("material", "unknown material '" + name + "' (no " + path.string() + ")");
+  return read_material_file(path);
+}
+
+}  // namespace hvi
