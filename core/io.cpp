@@ -37,12 +37,15 @@ double uniform_step(const std::vector<double>& t, const std::string& file,
     throw InputError(file, "expected at least 2 samples, got " + std::to_string(t.size()));
   const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
   if (!(dt > 0.0)) throw InputError(file, "time column must increase");
+  // Against the first step, so the message points at the line where sampling changes.
+  const double first = t[1] - t[0];
   for (std::size_t k = 1; k < t.size(); ++k) {
     const double step = t[k] - t[k - 1];
-    if (std::abs(step - dt) > kUniformTolerance * dt) {
+    if (std::abs(step - first) > kUniformTolerance * dt) {
       const std::string where = lines.empty() ? file : file + ":" + std::to_string(lines[k]);
       throw InputError(
-          where, fmt::format("non-uniform sampling: step {:.6g} s, expected {:.6g} s", step, dt));
+          where,
+          fmt::format("non-uniform sampling: step {:.6g} s after steps of {:.6g} s", step, first));
     }
   }
   return dt;

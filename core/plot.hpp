@@ -1,0 +1,99 @@
+#pragma once
+// Figures for people: axes with ticks and labels, line plots, heat maps with a
+// colour bar, markers, ellipses and legends, drawn with OpenCV and saved as PNG
+// (atomically). Data coordinates go in; pixel mapping, tick choice ("nice"
+// 1-2-5 steps, decades on log axes) and layout are handled here so every image
+// of the toolkit reads the same way.
+#include <filesystem>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace hvi::plot {
+
+struct Range {
+  double lo = 0.0;
+  double hi = 1.0;
+};
+
+enum class Scale { linear, log };
+
+struct FigureOptions {
+  int width = 1000;
+  int height = 640;
+  std::string title;
+  std::string x_label;
+  std::string y_label;
+  Scale x_scale = Scale::linear;
+  Scale y_scale = Scale::linear;
+  bool equal_aspect = false;  // one data unit is as long on x as on y (maps)
+  bool colour_bar = false;    // reserve room on the right for a colour bar
+  std::string colour_bar_label;
+};
+
+// BGR colours that stay distinct on white and on the viridis/inferno maps.
+namespace colour {
+inline const cv::Scalar black{0, 0, 0};
+inline const cv::Scalar white{255, 255, 255};
+inline const cv::Scalar blue{180, 90, 20};
+inline const cv::Scalar orange{14, 127, 255};
+inline const cv::Scalar green{44, 160, 44};
+inline const cv::Scalar red{40, 39, 214};
+inline const cv::Scalar purple{189, 103, 148};
+inline const cv::Scalar grey{127, 127, 127};
+inline const cv::Scalar cyan{207, 190, 23};
+}  // namespace colour
+
+enum class Marker { circle, cross, triangle, square, star };
+
+class Figure {
+ public:
+  Figure(Range x, Range y, FigureOptions options);
+
+  // Polyline through the points; non-finite points break the line.
+  void line(std::span<const double> x, std::span<const double> y, const cv::Scalar& bgr,
+            int thickness = 2, bool dashed = false);
+  // values: rows run from y.hi (row 0) down to y.lo, columns from x.lo to x.hi.
+  // mask (optional, CV_8U, same size): 0 marks pixels drawn dimmed (e.g. cone of influence).
+  void heat_map(const cv::Mat& values, Range colour_range, int colormap,
+                const cv::Mat& mask = cv::Mat());
+  void marker(double x, double y, Marker shape, const cv::Scalar& bgr, int size = 9,
+              const std::string& label = {});
+  // Ellipse with semi-axes a (along angle_rad from +x) and b, in data units.
+  void ellipse(double cx, double cy, double a, double b, double angle_rad, const cv::Scalar& bgr,
+               int thickness = 2);
+  void text(double x, double y, const std::string& label, const cv::Scalar& bgr,
+            double scale = 0.5);
+  void legend(const std::vector<std::pair<std::string, cv::Scalar>>& entries);
+  // A scale bar of the given length in data units with its label, bottom left.
+  void scale_bar(double length, const std::string& label);
+
+  void save_png(const std::filesystem::path& path);
+  const cv::Mat& canvas() const { return canvas_; }
+  cv::Point2d to_pixel(double x, double y) const;
+  bool inside(double x, double y) const;
+
+ private:
+  void draw_frame();
+  void draw_colour_bar();
+  double map_x(double x) const;
+  double map_y(double y) const;
+
+  Range x_, y_;
+  FigureOptions options_;
+  cv::Mat canvas_;
+  cv::Rect area_;
+  cv::Rect bar_;
+  Range colour_range_{};
+  int colormap_ = -1;
+  bool frame_drawn_ = false;
+};
+
+// "Nice" tick values covering [lo, hi] (1-2-5 steps; decades on log scale).
+std::vector<double> ticks(Range range, Scale scale, int target_count = 6);
+std::string tick_label(double value, double step);
+
+}  // namespace hvi::plot
