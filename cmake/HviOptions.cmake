@@ -1,7 +1,8 @@
 # Compile options shared by every hvi target, applied through hvi_options.
 add_library(hvi_options INTERFACE)
 target_compile_options(hvi_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                                                -Wno-sign-conversion)
+                                                -Wno-sign-conversion
+                                                -Wno-missing-field-initializers)
 if(HVI_WERROR)
   target_compile_options(hvi_options INTERFACE -Werror)
 endif()
