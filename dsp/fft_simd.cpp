@@ -45,9 +45,37 @@ __attribute__((target("avx2,fma"))) void magnitude_avx2(const double* z, std::si
   for (; k < n; ++k) out[k] = std::sqrt(z[2 * k] * z[2 * k] + z[2 * k + 1] * z[2 * k + 1]);
 }
 
+// d = 2: even outputs are the samples, odd ones the midpoints
+// (-z_{j-1} + 9 z_j + 9 z_{j+1} - z_{j+2}) / 16; two j per step.
+__attribute__((target("avx2,fma"))) void interpolate2_avx2(const double* z, std::size_t n,
+                                                           double* out) {
+  const __m256d c9 = _mm256_set1_pd(9.0 / 16.0), c1 = _mm256_set1_pd(-1.0 / 16.0);
+  std::size_t j = 0;
+  for (; 2 * j + 4 <= n; j += 2) {
+    const double* p = z + 2 * j;
+    const __m256d zm = _mm256_loadu_pd(p - 2);  // z_{j-1}, z_j
+    const __m256d z0 = _mm256_loadu_pd(p);      // z_j, z_{j+1}
+    const __m256d z1 = _mm256_loadu_pd(p + 2);  // z_{j+1}, z_{j+2}
+    const __m256d z2 = _mm256_loadu_pd(p + 4);  // z_{j+2}, z_{j+3}
+    const __m256d mid =
+        _mm256_fmadd_pd(c9, _mm256_add_pd(z0, z1), _mm256_mul_pd(c1, _mm256_add_pd(zm, z2)));
+    // hadd interleaves |z_j|^2, |mid_j|^2, |z_{j+1}|^2, |mid_{j+1}|^2.
+    const __m256d h = _mm256_hadd_pd(_mm256_mul_pd(z0, z0), _mm256_mul_pd(mid, mid));
+    _mm256_storeu_pd(out + 2 * j, _mm256_sqrt_pd(h));
+  }
+  if (2 * j < n) {
+    const double w[8] = {0.0, -1.0 / 16.0, 1.0, 9.0 / 16.0, 0.0, 9.0 / 16.0, 0.0, -1.0 / 16.0};
+    interpolate_scalar(z + 2 * j, 2, w, n - 2 * j, out + 2 * j);
+  }
+}
+
 __attribute__((target("avx2,fma"))) void interpolate_avx2(const double* z, std::size_t d,
                                                           const double* w, std::size_t n,
                                                           double* out) {
+  if (d == 2) {
+    interpolate2_avx2(z, n, out);
+    return;
+  }
   if (d < 4) {
     interpolate_scalar(z, d, w, n, out);
     return;

@@ -136,8 +136,13 @@ MorletTransform::MorletTransform(std::size_t n_samples, double dt_s, const Morle
   // Padding against circular wrap-around, then the FFT length.
   const double kappa = std::sqrt(2.0 * std::log(10.0 / options.accuracy));
   const double s_max = options.omega0 / (kTwoPi * d.freqs.front());
-  const double pad =
-      std::min(std::ceil(kappa * s_max / dt_s), 4.0 * static_cast<double>(n_samples));
+  // A reliable sample lies >= sqrt(2) s from both ends, so the wrapped-around
+  // far end of the record is >= sqrt(2) s + P away from it: P = (kappa -
+  // sqrt 2) s keeps the wrap below accuracy / 10 there. Rows with s > n /
+  // (2 sqrt 2) have no reliable sample and do not set P.
+  const double s_eff =
+      std::min(s_max / dt_s, static_cast<double>(n_samples) / (2.0 * std::numbers::sqrt2));
+  const double pad = std::ceil((kappa - std::numbers::sqrt2) * s_eff);
   const std::size_t need = n_samples + static_cast<std::size_t>(pad) + 4;
   // N is a multiple of 2^qmax on both paths, so that they compare like for like.
   d.qmax = 0;
@@ -204,6 +209,7 @@ MorletTransform::MorletTransform(std::size_t n_samples, double dt_s, const Morle
         fft::plan_c2c_backward(r.m, d.work[0].zin.get(), d.work[0].zout.get() + 1, effort);
     if (r.dexp > 0) d.weights[r.dexp] = lagrange_weights(std::size_t{1} << r.dexp);
   }
+  for (auto& ws : d.work) std::fill(&ws.zin[0][0], &ws.zin[0][0] + 2 * nfft, 0.0);
 }
 
 MorletTransform::~MorletTransform() = default;
@@ -226,10 +232,10 @@ const MorletOptions& MorletTransform::options() const {
   return impl_->opt;
 }
 
-// zin[(k - kc) mod M] = X_k G_k / N over the band; zero elsewhere.
+// zin[(k - kc) mod M] = X_k G_k / N over the band. zin is zero elsewhere:
+// it is zeroed once at set-up and clear_band() restores the zeros after use.
 void MorletTransform::Impl::fill_band(const Row& r, fftw_complex* zin) const {
   const std::size_t m = r.m;
-  std::fill(&zin[0][0], &zin[0][0] + 2 * m, 0.0);
   const double inv_n = 1.0 / static_cast<double>(nfft);
   const double a = 1.0 / (2.0 * r.sigma * r.sigma);
   std::size_t idx = r.k_lo >= r.kc ? (r.k_lo - r.kc) % m : (m - (r.kc - r.k_lo) % m) % m;
@@ -253,11 +259,26 @@ void MorletTransform::Impl::fill_band(const Row& r, fftw_complex* zin) const {
   }
 }
 
+namespace {
+
+void clear_band(const Row& r, fftw_complex* zin) {
+  const std::size_t m = r.m;
+  const std::size_t len = r.k_hi - r.k_lo;
+  const std::size_t idx = r.k_lo >= r.kc ? (r.k_lo - r.kc) % m : (m - (r.kc - r.k_lo) % m) % m;
+  const std::size_t first = std::min(len, m - idx);
+  std::fill(&zin[idx][0], &zin[idx][0] + 2 * first, 0.0);
+  std::fill(&zin[0][0], &zin[0][0] + 2 * (len - first), 0.0);
+}
+
+}  // namespace
+
 void MorletTransform::Impl::row(std::size_t i, Workspace& ws, double* out) const {
   const Row& r = rows[i];
   fill_band(r, ws.zin.get());
   fftw_complex* z = ws.zout.get() + 1;
+  // Out-of-place c2c plans preserve their input (FFTW's default).
   fftw_execute_dft(inverse[r.dexp].get(), ws.zin.get(), z);
+  clear_band(r, ws.zin.get());
   if (r.dexp == 0) {
     simd::magnitude(&z[0][0], n, out);
     return;

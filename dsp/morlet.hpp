@@ -29,9 +29,10 @@
 // f_max must not exceed Nyquist.
 //
 // Edges: x is zero-padded to an FFT length N >= n + P with
-// P = kappa * s_max / dt, kappa = sqrt(2 ln(10 / accuracy)), so the circular
-// wrap-around is below accuracy/10 (P is capped at 4 n: a wavelet that long
-// leaves the whole row inside the cone of influence anyway). The cone of
+// P = (kappa - sqrt 2) s_max / dt, kappa = sqrt(2 ln(10 / accuracy)), so that
+// at every reliable sample (>= sqrt(2) s from both ends, see below) the
+// circular wrap-around weighs below accuracy/10; s_max is capped at
+// n dt / (2 sqrt 2), beyond which a row has no reliable sample. The cone of
 // influence at f_c has half-width ceil(sqrt(2) s / dt) samples at each end
 // (the e-folding time of the wavelet power, Torrence & Compo 1998): a step or
 // spike at the edge has decayed by e^-2 in power there. Samples outside
