@@ -47,21 +47,8 @@ struct Row {
 
 struct Workspace {
   fft::ComplexBuffer zin;
-  fft::ComplexBuffer zout;  // element 0 and the last two hold circular copies
+  fft::ComplexBuffer zout;  // kLead leading and kTaps - kLead trailing circular copies
 };
-
-// 4-point Lagrange weights on the nodes -1, 0, 1, 2 at t = r / D; layout w[m * D + r].
-std::vector<double> lagrange_weights(std::size_t d) {
-  std::vector<double> w(4 * d);
-  for (std::size_t r = 0; r < d; ++r) {
-    const double t = static_cast<double>(r) / static_cast<double>(d);
-    w[0 * d + r] = -t * (t - 1.0) * (t - 2.0) / 6.0;
-    w[1 * d + r] = (t + 1.0) * (t - 1.0) * (t - 2.0) / 2.0;
-    w[2 * d + r] = -(t + 1.0) * t * (t - 2.0) / 2.0;
-    w[3 * d + r] = (t + 1.0) * t * (t - 1.0) / 6.0;
-  }
-  return w;
-}
 
 }  // namespace
 
@@ -151,9 +138,11 @@ MorletTransform::MorletTransform(std::size_t n_samples, double dt_s, const Morle
   const std::size_t nfft = d.nfft;
   const std::size_t half_bins = nfft / 2;
 
-  // Interpolation error of 4-point Lagrange on the Gaussian band:
-  // ~0.0507 nu^4 with nu = 2 pi sigma / M (radians per decimated sample).
-  const double nu_max = std::pow(options.accuracy / 0.0507, 0.25);
+  // Worst error of 6-point Lagrange interpolation for a tone on the flank of
+  // the Gaussian band, relative to its amplitude: max_delta G(delta) nu^6
+  // |prod(t - m)| / 6! at t = 1/2 = 0.0525 nu_sigma^6, nu_sigma = 2 pi sigma / M
+  // (radians per decimated sample).
+  const double nu_max = std::pow(options.accuracy / 0.0525, 1.0 / 6.0);
   d.rows.resize(nf);
   d.inverse.resize(d.qmax + 1);
   d.weights.resize(d.qmax + 1);
@@ -201,13 +190,13 @@ MorletTransform::MorletTransform(std::size_t n_samples, double dt_s, const Morle
   d.work.resize(static_cast<std::size_t>(d.threads));
   for (auto& ws : d.work) {
     ws.zin = fft::alloc_complex(nfft);
-    ws.zout = fft::alloc_complex(nfft + 3);
+    ws.zout = fft::alloc_complex(nfft + simd::kTaps);
   }
   for (const Row& r : d.rows) {
     if (d.inverse[r.dexp]) continue;
-    d.inverse[r.dexp] =
-        fft::plan_c2c_backward(r.m, d.work[0].zin.get(), d.work[0].zout.get() + 1, effort);
-    if (r.dexp > 0) d.weights[r.dexp] = lagrange_weights(std::size_t{1} << r.dexp);
+    d.inverse[r.dexp] = fft::plan_c2c_backward(r.m, d.work[0].zin.get(),
+                                               d.work[0].zout.get() + simd::kLead, effort);
+    if (r.dexp > 0) d.weights[r.dexp] = simd::lagrange_weights(std::size_t{1} << r.dexp);
   }
   for (auto& ws : d.work) std::fill(&ws.zin[0][0], &ws.zin[0][0] + 2 * nfft, 0.0);
 }
@@ -275,7 +264,7 @@ void clear_band(const Row& r, fftw_complex* zin) {
 void MorletTransform::Impl::row(std::size_t i, Workspace& ws, double* out) const {
   const Row& r = rows[i];
   fill_band(r, ws.zin.get());
-  fftw_complex* z = ws.zout.get() + 1;
+  fftw_complex* z = ws.zout.get() + simd::kLead;
   // Out-of-place c2c plans preserve their input (FFTW's default).
   fftw_execute_dft(inverse[r.dexp].get(), ws.zin.get(), z);
   clear_band(r, ws.zin.get());
@@ -285,12 +274,14 @@ void MorletTransform::Impl::row(std::size_t i, Workspace& ws, double* out) const
   }
   const std::size_t m = r.m;
   // Circular neighbours for the interpolation stencil.
-  z[-1][0] = z[m - 1][0];
-  z[-1][1] = z[m - 1][1];
-  z[m][0] = z[0][0];
-  z[m][1] = z[0][1];
-  z[m + 1][0] = z[1][0];
-  z[m + 1][1] = z[1][1];
+  for (std::size_t q = 1; q <= simd::kLead; ++q) {
+    z[-static_cast<std::ptrdiff_t>(q)][0] = z[m - q][0];
+    z[-static_cast<std::ptrdiff_t>(q)][1] = z[m - q][1];
+  }
+  for (std::size_t q = 0; q + simd::kLead < simd::kTaps; ++q) {
+    z[m + q][0] = z[q][0];
+    z[m + q][1] = z[q][1];
+  }
   simd::interpolate_magnitude(&z[0][0], std::size_t{1} << r.dexp, weights[r.dexp].data(), n, out);
 }
 

@@ -41,7 +41,7 @@
 // Fast path (band_limited = true, the default). W(f_c, .) is band-limited to
 // f_c +- kappa sigma_f. Per frequency the band is shifted to baseband,
 // inverse-transformed at length M = N / D (D a power of two, the largest that
-// keeps the baseband signal oversampled so that 4-point Lagrange
+// keeps the baseband signal oversampled so that 6-point Lagrange
 // interpolation meets `accuracy`), and the complex signal is interpolated
 // back to every sample; the modulus is unaffected by the shift. Error:
 // max |fast - reference| <= ~accuracy x (amplitude of the signal in the
