@@ -101,6 +101,13 @@ MorletTransform::MorletTransform(std::size_t n_samples, double dt_s, const Morle
     throw InputError(kWhere, "f_max_hz (" + std::to_string(options.f_max_hz) +
                                  ") is above the Nyquist frequency (" + std::to_string(nyquist) +
                                  ")");
+  // The magnitude map is n_samples x n_freq doubles: refuse what cannot be
+  // held rather than fail half-way.
+  constexpr double kMaxCells = 5e8;  // 4 GB
+  if (static_cast<double>(n_samples) * static_cast<double>(options.n_freq) > kMaxCells)
+    throw InputError(kWhere, "a scalogram of " + std::to_string(n_samples) + " samples x " +
+                                 std::to_string(options.n_freq) +
+                                 " frequencies exceeds 4 GB; reduce n_freq or decimate the trace");
   auto& d = *impl_;
   d.n = n_samples;
   d.dt = dt_s;

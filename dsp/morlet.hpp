@@ -99,7 +99,8 @@ std::vector<double> morlet_frequencies(const MorletOptions& options);
 class MorletTransform {
  public:
   // Throws InputError on bad options (n_samples >= 1, dt_s > 0, 0 < f_min <=
-  // f_max <= Nyquist, n_freq >= 1, omega0 >= 5, accuracy in [1e-8, 1e-2]).
+  // f_max <= Nyquist, n_freq >= 1, omega0 >= 5, accuracy in [1e-8, 1e-2]) and
+  // when n_samples x n_freq exceeds 5e8 cells (4 GB of magnitudes).
   MorletTransform(std::size_t n_samples, double dt_s, const MorletOptions& options);
   ~MorletTransform();
   MorletTransform(MorletTransform&&) noexcept;

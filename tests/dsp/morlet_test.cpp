@@ -335,6 +335,7 @@ TEST(Morlet, BadInputIsRejected) {
   o.omega0 = 6.0;
   o.accuracy = 0.5;
   EXPECT_THROW(MorletTransform(n, kDt, o), hvi::InputError);
+  EXPECT_THROW(MorletTransform(10000000, kDt, opts(1e5, 1e6, 300)), hvi::InputError);  // 24 GB
   MorletTransform tr(n, kDt, opts(1e5, 1e6, 10));
   std::vector<double> x(n, 0.0);
   EXPECT_THROW(tr.compute(std::vector<double>(n + 1, 0.0)), hvi::InputError);
