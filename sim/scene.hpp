@@ -26,7 +26,9 @@ struct ProjectileSpec {
   double diameter_m = 0.0;   // sphere diameter, or slab lateral size
   double thickness_m = 0.0;  // slab only
   double velocity_m_s = 0.0;
-  double angle_deg = 0.0;    // from the plate normal (x), in the x-z plane
+  double angle_deg = 0.0;  // from the plate normal (x), in the x-z plane
+  // Velocity direction: (cos a, 0, sin a); the projectile starts touching the
+  // front face x = -thickness/2 with its centre line through (impact.y, impact.z).
 };
 
 struct TargetSpec {
@@ -42,6 +44,9 @@ struct ResolutionSpec {
   double smoothing_ratio = 1.3;  // h / particle spacing
   double sph_region_y_m = 0.0;   // full extent of the SPH near field in y (0: whole target)
   double sph_region_z_m = 0.0;
+  // Elements through the thickness (0: thickness / fe_size_m rounded, at least 4,
+  // so that A0 bending is resolved).
+  int fe_layers = 0;
 };
 
 struct TimeSpec {
@@ -63,8 +68,8 @@ struct PhysicsSpec {
   double artificial_stress = 0.3;  // Monaghan epsilon; 0 switches it off
   bool xsph = false;
   double xsph_epsilon = 0.5;
-  bool symmetry_y = true;   // mirror plane y = impact.y_m (half model)
-  bool symmetry_z = false;  // mirror plane z = impact.z_m (quarter model, normal impact)
+  bool symmetry_y = true;         // mirror plane y = impact.y_m (half model)
+  bool symmetry_z = false;        // mirror plane z = impact.z_m (quarter model, normal impact)
   bool lateral_periodic = false;  // flyer plate: the column's side faces are symmetry planes
   bool absorbing_edges = false;   // FE: damping layer at the outer edges
 };
@@ -88,8 +93,13 @@ struct ProbeSpec {
 struct ForcePulseSpec {
   bool enabled = false;
   double amplitude_n = 0.0;
-  double rise_s = 0.0;      // pencil-lead break: linear ramp then sudden release
-  std::string shape = "hann";  // "hann" (half-sine squared pulse) or "step-release"
+  // "hann": F(t) = A sin^2(pi t / duration) for t < duration (rise_s unused).
+  // "step-release" (pencil-lead break): linear ramp to A over rise_s, then a
+  // linear release to 0 between rise_s and duration_s; 0 after.
+  // Applied at (impact.y_m, impact.z_m) on the front face x = -thickness/2,
+  // pushing along +x.
+  double rise_s = 0.0;
+  std::string shape = "hann";
   double duration_s = 0.0;
 };
 
@@ -98,6 +108,13 @@ struct ImpactSpec {
   double z_m = 0.0;
 };
 
+// Coordinates: the plate's mid-plane is x = 0 (front face x = -thickness/2, the
+// projectile comes from -x); the plate spans y in [-size_y/2, size_y/2] and z in
+// [-size_z/2, size_z/2] (centred on the origin). The SPH near field is the box
+// sph_region_y_m x sph_region_z_m x thickness centred on the impact point; the FE
+// far field is the rest of the plate. Symmetry planes (y = impact.y_m,
+// z = impact.z_m) halve/quarter what is modelled: the model keeps y >= impact.y
+// (z >= impact.z); a gauge on the mirrored side is sampled at its mirror image.
 struct Scene {
   std::filesystem::path file;
   std::string name;
@@ -110,12 +127,14 @@ struct Scene {
   ForcePulseSpec force;
   std::vector<SensorSpec> sensors;
   std::vector<ProbeSpec> probes;
+
+  bool has_projectile() const { return physics.near_field == NearField::sph; }
+  bool has_far_field() const { return physics.far_field == FarField::fe; }
 };
 
 // Reads a deck and applies overrides ("key=value", dotted names). Bad input is
 // an InputError naming the file (and line) or key.
-Scene load_scene(const std::filesystem::path& path,
-                 const std::vector<std::string>& overrides = {});
+Scene load_scene(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
 
 // What runs, in the vocabulary of summary.json: "sph", "fe", "shock_eos" |
 // "linear_eos", "steinberg_guinan" | "elastic_plastic", "principal_stress_failure",

@@ -1,0 +1,255 @@
+// The scene deck: every bundled scene loads, defaults follow from the physics
+// named, and every kind of bad input is an InputError naming file:line and key.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "sim/scene.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace hvi::sim;
+
+fs::path scene_path(const std::string& name) {
+  return fs::path(HVI_DATA_DIR) / "scenes" / (name + ".toml");
+}
+
+bool has(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+// Writes a deck into a temporary file and returns its path.
+class Deck {
+ public:
+  explicit Deck(const std::string& text) {
+    path_ = fs::temp_directory_path() /
+            ("hvi_scene_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+             "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".toml");
+    std::ofstream(path_) << text;
+  }
+  ~Deck() { fs::remove(path_); }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+const char* kSphere = R"(name = "t"
+[projectile]
+material = "al1100"
+diameter_m = 0.003
+velocity_m_s = 4117.0
+[target]
+material = "al2024"
+size_y_m = 0.1
+size_z_m = 0.1
+thickness_m = 0.002
+[resolution]
+sph_spacing_m = 0.0004
+fe_size_m = 0.001
+sph_region_y_m = 0.01
+sph_region_z_m = 0.01
+[time]
+end_s = 1e-5
+)";
+
+// Expects load to fail with a message containing every fragment.
+void expect_error(const fs::path& p, const std::vector<std::string>& overrides,
+                  const std::vector<std::string>& fragments) {
+  try {
+    (void)load_scene(p, overrides);
+    ADD_FAILURE() << "no error for " << p;
+  } catch (const hvi::InputError& e) {
+    const std::string m = e.what();
+    for (const auto& f : fragments)
+      EXPECT_NE(m.find(f), std::string::npos) << "'" << f << "' not in: " << m;
+  }
+}
+
+TEST(Scene, BundledScenesLoad) {
+  for (const char* n : {"default", "normal", "oblique", "flyer-plate", "pencil-lead-break"}) {
+    SCOPED_TRACE(n);
+    EXPECT_NO_THROW((void)load_scene(scene_path(n)));
+  }
+}
+
+TEST(Scene, DefaultIsAQuarterModelWithTheFourSensors) {
+  const auto s = load_scene(scene_path("default"));
+  EXPECT_EQ(s.projectile.material.name, "al1100");
+  EXPECT_EQ(s.target.material.name, "al2024");
+  EXPECT_DOUBLE_EQ(s.projectile.velocity_m_s, 4117.0);
+  EXPECT_TRUE(s.physics.symmetry_y);
+  EXPECT_TRUE(s.physics.symmetry_z);
+  ASSERT_EQ(s.sensors.size(), 4u);
+  EXPECT_EQ(s.sensors[1].id, "P2");
+  EXPECT_DOUBLE_EQ(s.sensors[1].y_m, -0.127);
+  EXPECT_EQ(s.probes.size(), 13u);
+  EXPECT_DOUBLE_EQ(s.probes[0].y_m, 0.00191);
+  EXPECT_GE(s.resolution.fe_layers, 4);
+  const auto e = effects(s);
+  for (const char* k : {"sph", "fe", "shock_eos", "steinberg_guinan", "principal_stress_failure",
+                        "symmetry_y", "symmetry_z"})
+    EXPECT_TRUE(has(e, k)) << k;
+}
+
+TEST(Scene, ObliqueKeepsOnlyTheYMirror) {
+  const auto s = load_scene(scene_path("oblique"));
+  EXPECT_DOUBLE_EQ(s.projectile.angle_deg, 32.0);
+  EXPECT_TRUE(s.physics.symmetry_y);
+  EXPECT_FALSE(s.physics.symmetry_z);
+  // Moving the impact off the plate's centre line removes the y mirror too.
+  const auto off =
+      load_scene(scene_path("default"), {"projectile.angle_deg=32", "impact.y_m=0.03"});
+  EXPECT_FALSE(off.physics.symmetry_y);
+  EXPECT_FALSE(off.physics.symmetry_z);
+}
+
+TEST(Scene, FlyerPlateIsAnSphColumn) {
+  const auto s = load_scene(scene_path("flyer-plate"));
+  EXPECT_EQ(s.projectile.shape, Shape::slab);
+  EXPECT_EQ(s.physics.far_field, FarField::none);
+  EXPECT_TRUE(s.physics.lateral_periodic);
+  EXPECT_FALSE(s.physics.symmetry_y);
+  EXPECT_DOUBLE_EQ(s.projectile.diameter_m, 0.0008);  // spans the column
+  const auto e = effects(s);
+  EXPECT_TRUE(has(e, "sph"));
+  EXPECT_FALSE(has(e, "fe"));
+  EXPECT_FALSE(has(e, "steinberg_guinan"));
+  EXPECT_TRUE(has(e, "lateral_periodic"));
+}
+
+TEST(Scene, PencilLeadBreakIsFeOnly) {
+  const auto s = load_scene(scene_path("pencil-lead-break"));
+  EXPECT_EQ(s.physics.near_field, NearField::none);
+  EXPECT_EQ(s.physics.far_field, FarField::fe);
+  EXPECT_TRUE(s.force.enabled);
+  EXPECT_FALSE(s.physics.symmetry_y);  // off-centre source
+  const auto e = effects(s);
+  EXPECT_TRUE(has(e, "fe"));
+  EXPECT_TRUE(has(e, "force_pulse"));
+  EXPECT_FALSE(has(e, "sph"));
+  EXPECT_FALSE(has(e, "shock_eos"));
+}
+
+TEST(Scene, OverridesAreTypedByKey) {
+  const auto s = load_scene(
+      scene_path("flyer-plate"),
+      {"projectile.velocity_m_s=2500", "physics.thermal=true", "physics.strength=elastic_plastic",
+       "target.material=al1100", "time.end_s=1e-7", "resolution.sph_spacing_m=0.0002"});
+  EXPECT_DOUBLE_EQ(s.projectile.velocity_m_s, 2500.0);  // integer text accepted for a number
+  EXPECT_TRUE(s.physics.thermal);
+  EXPECT_EQ(s.physics.strength, StrengthKind::elastic_plastic);
+  EXPECT_EQ(s.target.material.name, "al1100");
+  EXPECT_DOUBLE_EQ(s.time.end_s, 1e-7);
+  const auto d =
+      load_scene(scene_path("default"), {"physics.far_field=none", "sensors.P4.y_m=0.1"});
+  EXPECT_EQ(d.physics.far_field, FarField::none);
+  EXPECT_FALSE(has(effects(d), "fe"));
+  EXPECT_DOUBLE_EQ(d.sensors[3].y_m, 0.1);
+  // Overriding a key the deck does not have adds it.
+  const auto x = load_scene(scene_path("default"), {"physics.viscosity_alpha=0.5"});
+  EXPECT_DOUBLE_EQ(x.physics.viscosity_alpha, 0.5);
+}
+
+TEST(Scene, BadOverridesNameTheKey) {
+  const auto p = scene_path("default");
+  expect_error(p, {"projectile.speed=1"},
+               {"--set projectile.speed", "unknown key", "velocity_m_s"});
+  expect_error(p, {"projectile.velocity_m_s=fast"}, {"--set projectile.velocity_m_s", "number"});
+  expect_error(p, {"physics.thermal=1"}, {"physics.thermal", "boolean"});
+  expect_error(p, {"physics.far_field=bem"}, {"--set physics.far_field", "fe or none"});
+  expect_error(p, {"projectile.velocity_m_s=25000"}, {"--set projectile.velocity_m_s", "20000"});
+  expect_error(p, {"projectile.velocity_m_s=nan"}, {"projectile.velocity_m_s", "NaN"});
+  expect_error(p, {"novalue"}, {"key=value"});
+  expect_error(p, {"sensors.P9.y_m=0.1"}, {"P9"});
+}
+
+TEST(Scene, BadDecksNameFileLineAndKey) {
+  {
+    Deck d(std::string(kSphere) + "[physics]\nfar_fied = \"fe\"\n");
+    expect_error(d.path(), {}, {d.path().string() + ":19", "physics.far_fied", "far_field"});
+  }
+  {
+    std::string t = kSphere;
+    t.replace(t.find("sph_spacing_m = 0.0004"), 22, "sph_spacing_m = -0.0004");
+    Deck d(t);
+    expect_error(d.path(), {}, {d.path().string() + ":12", "resolution.sph_spacing_m", "> 0"});
+  }
+  {
+    std::string t = kSphere;
+    t.replace(t.find("material = \"al1100\""), 19, "material = \"unobtainium\"");
+    Deck d(t);
+    expect_error(d.path(), {}, {d.path().string() + ":3", "projectile.material", "unobtainium"});
+  }
+  {
+    std::string t = kSphere;
+    t.replace(t.find("velocity_m_s = 4117.0"), 21, "velocity_m_s = 25000.0");
+    Deck d(t);
+    expect_error(d.path(), {}, {d.path().string() + ":5", "projectile.velocity_m_s", "20000"});
+  }
+  {
+    std::string t = kSphere;
+    t.replace(t.find("velocity_m_s = 4117.0"), 21, "velocity_m_s = \"fast\"");
+    Deck d(t);
+    expect_error(d.path(), {}, {":5", "projectile.velocity_m_s", "expected a number"});
+  }
+  {
+    Deck d(std::string(kSphere) + "[physics]\nthermal = nan\n");
+    expect_error(d.path(), {}, {"physics.thermal", "boolean"});
+  }
+  {
+    std::string t = kSphere;
+    t.replace(t.find("end_s = 1e-5"), 12, "end_s = inf");
+    Deck d(t);
+    expect_error(d.path(), {}, {":17", "time.end_s", "NaN/Inf"});
+  }
+  {
+    Deck d{std::string(kSphere)};
+    expect_error(d.path(), {"projectile.angle_deg=90"}, {"projectile.angle_deg", "[0, 89]"});
+    expect_error(d.path(), {"resolution.sph_spacing_m=0.003"},
+                 {"resolution.sph_spacing_m", "thickness"});
+    expect_error(d.path(), {"resolution.fe_size_m=0.003"}, {"resolution.fe_size_m", "thickness"});
+    expect_error(d.path(), {"impact.y_m=0.2"}, {"impact.y_m", "plate"});
+    expect_error(d.path(), {"impact.y_m=0.048"}, {"resolution.sph_region_y_m", "leaves the plate"});
+    expect_error(d.path(), {"physics.symmetry_z=true", "projectile.angle_deg=30"},
+                 {"physics.symmetry_z", "oblique"});
+  }
+  {
+    Deck d(std::string(kSphere) + "[extra]\nfoo = 1\n");
+    expect_error(d.path(), {}, {":18", "unknown section [extra]", "[projectile]"});
+  }
+  {
+    Deck d(std::string(kSphere) +
+           "[[sensors]]\nid = \"a\"\ny_m = 0.0\nz_m = 0.0\n[[sensors]]\nid = \"a\"\ny_m = "
+           "0.01\nz_m = 0.0\n");
+    expect_error(d.path(), {}, {"sensors.a", "duplicate"});
+  }
+  {
+    Deck d(std::string(kSphere) + "[[sensors]]\nid = \"a\"\ny_m = 0.0\n");
+    expect_error(d.path(), {}, {":18", "sensors.z_m", "missing"});
+  }
+  {
+    Deck d(std::string(kSphere) + "[[sensors]]\nid = \"a\"\ny_m = 0.0\nz_m = 0.3\n");
+    expect_error(d.path(), {}, {":18", "sensors.a", "off the plate"});
+  }
+  {
+    Deck d("[projectile\n");
+    expect_error(d.path(), {}, {d.path().string() + ":1"});
+  }
+  expect_error("/nonexistent/scene.toml", {}, {"/nonexistent/scene.toml", "no such"});
+}
+
+TEST(Scene, NoStrengthMeansNoThermalSoftening) {
+  Deck d(std::string(kSphere) + "[physics]\nstrength = \"none\"\n");
+  const auto s = load_scene(d.path());
+  EXPECT_FALSE(s.physics.thermal);
+  EXPECT_FALSE(has(effects(s), "thermal_softening"));
+  EXPECT_FALSE(has(effects(s), "steinberg_guinan"));
+}
+
+}  // namespace
