@@ -17,8 +17,9 @@
 namespace hvi::sim::models {
 
 // Eigenvalues of a symmetric 3x3 tensor in descending order (closed form:
-// trigonometric solution of the characteristic cubic; absolute accuracy ~1e-12
-// of the tensor's norm, enough for a failure threshold).
+// trigonometric solution of the characteristic cubic; accuracy ~1e-14 of the
+// tensor's norm for distinct eigenvalues, ~1e-8 near a double root, ample for
+// a failure threshold).
 inline std::array<double, 3> principal_stresses(const Sym6& a) {
   const double p1 = a[XY] * a[XY] + a[XZ] * a[XZ] + a[YZ] * a[YZ];
   const double q = trace(a) / 3.0;

@@ -1,0 +1,1352 @@
+// SPH solver: setup, neighbour search, the symmetric pair pass and the
+// leapfrog. See solver.hpp and docs/sph.md for the formulation.
+#include "sim/sph/solver.hpp"
+
+#include <omp.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <type_traits>
+#include <variant>
+
+#include "core/error.hpp"
+#include "sim/models/eos.hpp"
+#include "sim/models/failure.hpp"
+#include "sim/models/kernel.hpp"
+#include "sim/models/strength.hpp"
+#include "sim/models/tensor.hpp"
+
+namespace hvi::sim::sph {
+namespace {
+
+using models::Sym6;
+using models::XX, models::YY, models::ZZ, models::XY, models::XZ, models::YZ;
+
+// ---- model policies, composed once at setup --------------------------------
+
+struct NoStrengthPolicy {};
+struct ElasticPlasticPolicy {
+  models::ElasticPlastic m;
+};
+template <bool Thermal>
+struct SteinbergGuinanPolicy {
+  models::SteinbergGuinan m;
+};
+
+template <class S>
+constexpr bool has_strength_v = !std::is_same_v<S, NoStrengthPolicy>;
+
+inline models::StrengthState strength_of(const ElasticPlasticPolicy& s, double, double, double,
+                                         double) {
+  return models::evaluate(s.m);
+}
+template <bool T>
+inline models::StrengthState strength_of(const SteinbergGuinanPolicy<T>& s, double p, double eta,
+                                         double temp, double y_hard) {
+  return models::evaluate<T>(s.m, p, eta, temp, y_hard);
+}
+inline double hardened(const ElasticPlasticPolicy& s, double) {
+  return s.m.Y0;
+}
+template <bool T>
+inline double hardened(const SteinbergGuinanPolicy<T>& s, double eps_p) {
+  return models::work_hardened_yield(s.m, eps_p);
+}
+
+template <class Eos, class Str, class Fail>
+struct ModelSet {
+  using eos_type = Eos;
+  using strength_type = Str;
+  using failure_type = Fail;
+  std::array<Eos, 2> eos;
+  std::array<Str, 2> str;
+  std::array<Fail, 2> fail;
+};
+
+template <class Eos>
+using StrengthVariants =
+    std::variant<ModelSet<Eos, NoStrengthPolicy, models::NoFailure>,
+                 ModelSet<Eos, NoStrengthPolicy, models::PrincipalStressFailure>,
+                 ModelSet<Eos, ElasticPlasticPolicy, models::NoFailure>,
+                 ModelSet<Eos, ElasticPlasticPolicy, models::PrincipalStressFailure>,
+                 ModelSet<Eos, SteinbergGuinanPolicy<true>, models::NoFailure>,
+                 ModelSet<Eos, SteinbergGuinanPolicy<true>, models::PrincipalStressFailure>,
+                 ModelSet<Eos, SteinbergGuinanPolicy<false>, models::NoFailure>,
+                 ModelSet<Eos, SteinbergGuinanPolicy<false>, models::PrincipalStressFailure>>;
+
+template <class... A, class... B>
+std::variant<A..., B...> concat_variant(std::variant<A...>*, std::variant<B...>*);
+using AnyModels =
+    decltype(concat_variant(static_cast<StrengthVariants<models::MieGruneisen>*>(nullptr),
+                            static_cast<StrengthVariants<models::LinearEos>*>(nullptr)));
+
+template <class T>
+struct Tag {
+  using type = T;
+};
+
+template <class Eos, class Str, class Fail>
+AnyModels make_set(const Scene& sc) {
+  ModelSet<Eos, Str, Fail> set;
+  const Material* mats[2] = {&sc.projectile.material, &sc.target.material};
+  for (int k = 0; k < 2; ++k) {
+    const Material& m = *mats[k];
+    if constexpr (std::is_same_v<Eos, models::MieGruneisen>)
+      set.eos[k] = models::mie_gruneisen(m);
+    else
+      set.eos[k] = models::linear_eos(m);
+    if constexpr (std::is_same_v<Str, ElasticPlasticPolicy>)
+      set.str[k].m = models::elastic_plastic(m);
+    else if constexpr (!std::is_same_v<Str, NoStrengthPolicy>)
+      set.str[k].m = models::steinberg_guinan(m);
+    if constexpr (std::is_same_v<Fail, models::PrincipalStressFailure>)
+      set.fail[k] = models::principal_stress_failure(m);
+  }
+  return set;
+}
+
+template <class Eos, class Str>
+AnyModels pick_failure(const Scene& sc) {
+  if (sc.physics.failure == FailureKind::principal_stress)
+    return make_set<Eos, Str, models::PrincipalStressFailure>(sc);
+  return make_set<Eos, Str, models::NoFailure>(sc);
+}
+template <class Eos>
+AnyModels pick_strength(const Scene& sc) {
+  switch (sc.physics.strength) {
+    case StrengthKind::none:
+      return pick_failure<Eos, NoStrengthPolicy>(sc);
+    case StrengthKind::elastic_plastic:
+      return pick_failure<Eos, ElasticPlasticPolicy>(sc);
+    case StrengthKind::steinberg_guinan:
+      break;
+  }
+  if (sc.physics.thermal) return pick_failure<Eos, SteinbergGuinanPolicy<true>>(sc);
+  return pick_failure<Eos, SteinbergGuinanPolicy<false>>(sc);
+}
+AnyModels pick_models(const Scene& sc) {
+  if (sc.physics.eos == EosKind::shock) return pick_strength<models::MieGruneisen>(sc);
+  return pick_strength<models::LinearEos>(sc);
+}
+
+// ---- geometry helpers ------------------------------------------------------
+
+// Mirror planes along one lateral axis. Images of a coordinate u: mirror
+// u' = 2 lo - u (or 2 hi - u), and for two planes (a column) the periodic
+// sequence of mirrors and translations by 2 (hi - lo).
+struct Axis {
+  bool lo_on = false, hi_on = false;
+  double lo = 0.0, hi = 0.0;
+  bool any() const { return lo_on || hi_on; }
+};
+struct Image {
+  double sign;    // +1 translation, -1 mirror
+  double offset;  // u' = sign * u + offset
+};
+
+// Appends the images of u that fall within reach of the modelled interval.
+inline int axis_images(const Axis& a, double u, double reach, Image* out) {
+  int n = 0;
+  out[n++] = {1.0, 0.0};  // identity first
+  if (a.lo_on && a.hi_on) {
+    const double w = a.hi - a.lo;
+    const int kmax = static_cast<int>(std::ceil(reach / (2.0 * w))) + 1;
+    for (int k = -kmax; k <= kmax && n < 16; ++k) {
+      const double t = 2.0 * k * w;
+      if (k != 0) {
+        const double v = u + t;
+        if (v > a.lo - reach && v < a.hi + reach) out[n++] = {1.0, t};
+      }
+      const double m = 2.0 * a.lo - u + t;
+      if (m > a.lo - reach && m < a.hi + reach && n < 16) out[n++] = {-1.0, 2.0 * a.lo + t};
+    }
+  } else if (a.lo_on) {
+    if (u - a.lo < reach) out[n++] = {-1.0, 2.0 * a.lo};
+  } else if (a.hi_on) {
+    if (a.hi - u < reach) out[n++] = {-1.0, 2.0 * a.hi};
+  }
+  return n;
+}
+
+// Reflects a particle that crossed a plane back into the model.
+inline void keep_inside(const Axis& a, double& u, double& v) {
+  if (a.lo_on && u < a.lo) {
+    u = 2.0 * a.lo - u;
+    v = -v;
+  }
+  if (a.hi_on && u > a.hi) {
+    u = 2.0 * a.hi - u;
+    v = -v;
+  }
+}
+
+// What the pair pass reads of a neighbour (positions are kept apart so that
+// rejected candidates touch only them).
+struct PairData {
+  double vx, vy, vz;
+  double m, rho, c, vol;  // vol = m / rho
+  double a[6];            // sigma / rho^2 (strength) or a[0] = -p / rho^2
+  double r[6];            // artificial stress / rho^2 (same layout)
+};
+
+constexpr int kAccRho = 0, kAccAx = 1, kAccAy = 2, kAccAz = 3, kAccE = 4, kAccMu = 5, kAccV2 = 6,
+              kAccL = 7, kAccXs = 16;
+constexpr int kAccStride = 19;
+
+void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& ids, int bits,
+                std::vector<std::uint64_t>& tk, std::vector<std::uint32_t>& ti) {
+  constexpr int R = 11;
+  constexpr std::size_t B = std::size_t{1} << R;
+  const std::size_t n = keys.size();
+  tk.resize(n);
+  ti.resize(n);
+  std::vector<std::size_t> count(B);
+  for (int shift = 0; shift < bits; shift += R) {
+    std::fill(count.begin(), count.end(), 0);
+    for (std::size_t i = 0; i < n; ++i) ++count[(keys[i] >> shift) & (B - 1)];
+    std::size_t sum = 0;
+    for (auto& c : count) {
+      const std::size_t t = c;
+      c = sum;
+      sum += t;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t d = count[(keys[i] >> shift) & (B - 1)]++;
+      tk[d] = keys[i];
+      ti[d] = ids[i];
+    }
+    keys.swap(tk);
+    ids.swap(ti);
+  }
+}
+
+std::string fmt_g(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
+
+// ============================================================================
+
+class Solver::Impl {
+ public:
+  Impl(const Scene& scene, const SolverOptions& options);
+
+  // Scene and parameters.
+  Scene scene;
+  SolverOptions opt;
+  AnyModels models;
+  double dx = 0.0, h = 0.0, cfl = 0.3;
+  double alpha = 1.0, beta = 2.0, eps_as = 0.0, eps_xsph = 0.0;
+  bool xsph = false;
+  double inv_w_dx = 0.0;  // 1 / W(dx) for the artificial stress
+  std::array<double, 2> T0{}, cv{};
+  double front_x = 0.0, back_x = 0.0;
+  Axis ay, az;
+  int threads = 1;
+
+  // State.
+  Particles P;
+  std::vector<double> y_hard;                  // work-hardened yield factor
+  std::vector<double> ax, ay_, az_, drho, de;  // rates
+  std::array<std::vector<double>, 6> sdot;
+  std::vector<double> xs_x, xs_y, xs_z;  // XSPH velocity correction
+  std::vector<double> dt_signal;         // per-particle signal speed for the CFL step
+  double t = 0.0;
+  std::size_t nsteps = 0;
+  double dt_stable = 0.0;
+
+  // Predicted state used by the pair pass (per particle).
+  std::vector<double> pvx, pvy, pvz, prho, pc, pG;
+  std::array<std::vector<double>, 6> psig, pR, pS;
+  std::vector<double> L;  // 9 per particle, last velocity gradient
+
+  // Ghosts.
+  std::vector<std::uint32_t> g_src;
+  std::vector<double> g_x, g_y, g_z, g_sy, g_oy, g_sz, g_oz;
+
+  // Cells (sorted slots).
+  std::vector<std::uint64_t> keys, tk;
+  std::vector<std::uint32_t> order, ti;
+  std::vector<std::uint64_t> cell_key;
+  std::vector<std::uint32_t> cell_start;
+  double bx = 0.0, by = 0.0, bz = 0.0, cs = 0.0;
+  std::uint64_t ncx = 1, ncy = 1, ncz = 1;
+  std::vector<double> sx, sy, sz;  // sorted positions
+  std::vector<PairData> sd;        // sorted pair data
+  std::vector<std::uint8_t> sghost;
+  std::vector<std::vector<double>> acc;  // per thread, kAccStride per slot
+
+  // FE tie.
+  std::vector<std::size_t> driven;
+  bool driven_active = false;
+  double boundary_work = 0.0;
+
+  // --- setup
+  void build_particles();
+  void add_particle(double x, double y, double z, double vx, double vy, double vz, int mat);
+
+  // --- step pieces
+  template <class M>
+  void predict(const M& m, double half);
+  template <class M>
+  void finish(const M& m, double half);
+  template <class M>
+  void evaluate(const M& m, double half);
+  void build_ghosts();
+  void build_cells();
+  template <bool Str>
+  void pack();
+  template <bool Str, bool AS, bool XS>
+  void pair_pass();
+  template <bool Str, bool AS, bool XS, bool IGhost>
+  void pair_cell(std::size_t c, double* acc_t);
+  template <bool Str>
+  void reduce();
+  void half_kick(double half, bool with_s);
+  void drift(double dt);
+  void check_state() const;
+  [[noreturn]] void fail_particle(std::size_t i, const char* what, double v) const;
+  std::size_t nslots() const { return P.size() + g_src.size(); }
+  std::uint64_t key_of(std::uint64_t cx, std::uint64_t cy, std::uint64_t cz) const {
+    return (cz * ncy + cy) * ncx + cx;
+  }
+  std::pair<std::size_t, std::size_t> row(std::size_t from_cell, std::int64_t cx0, std::int64_t cx1,
+                                          std::int64_t cy, std::int64_t cz) const;
+};
+
+// ---- setup -----------------------------------------------------------------
+
+void Solver::Impl::add_particle(double x, double y, double z, double vx, double vy, double vz,
+                                int mat) {
+  const Material& m = mat == 0 ? scene.projectile.material : scene.target.material;
+  P.x.push_back(x);
+  P.y.push_back(y);
+  P.z.push_back(z);
+  P.vx.push_back(vx);
+  P.vy.push_back(vy);
+  P.vz.push_back(vz);
+  P.rho.push_back(m.density_kg_m3);
+  P.e.push_back(0.0);
+  P.p.push_back(0.0);
+  P.mass.push_back(m.density_kg_m3 * dx * dx * dx);
+  P.h.push_back(h);
+  for (auto& c : P.s) c.push_back(0.0);
+  P.eps_p.push_back(0.0);
+  P.damage.push_back(0.0);
+  P.temperature.push_back(m.reference_temperature_k);
+  P.material.push_back(static_cast<std::uint8_t>(mat));
+  P.x0.push_back(x);
+  P.y0.push_back(y);
+  P.z0.push_back(z);
+}
+
+void Solver::Impl::build_particles() {
+  const auto& tg = scene.target;
+  const auto& pr = scene.projectile;
+  const double iy = scene.impact.y_m, iz = scene.impact.z_m;
+  const auto& ph = scene.physics;
+
+  // Lateral lattice: particle centres at o + (j + 1/2) dx.
+  const double oy = ph.symmetry_y ? iy : ph.lateral_periodic ? -tg.size_y_m / 2 : iy - dx / 2;
+  const double oz = ph.symmetry_z ? iz : ph.lateral_periodic ? -tg.size_z_m / 2 : iz - dx / 2;
+  if (ph.symmetry_y) ay.lo_on = true, ay.lo = iy;
+  if (ph.symmetry_z) az.lo_on = true, az.lo = iz;
+  if (ph.lateral_periodic) {
+    ay.hi_on = az.hi_on = true;
+    ay.hi = tg.size_y_m / 2;
+    az.hi = tg.size_z_m / 2;
+    if (!ph.symmetry_y) ay.lo_on = true, ay.lo = -tg.size_y_m / 2;
+    if (!ph.symmetry_z) az.lo_on = true, az.lo = -tg.size_z_m / 2;
+  }
+  const double tol = 1e-9 * dx;
+  auto lattice = [&](double o, double lo, double hi, std::vector<double>& out) {
+    out.clear();
+    const auto j0 = static_cast<long>(std::ceil((lo - o) / dx - 0.5 - 1e-9));
+    const auto j1 = static_cast<long>(std::floor((hi - o) / dx - 0.5 + 1e-9));
+    for (long j = j0; j <= j1; ++j) {
+      const double u = o + (static_cast<double>(j) + 0.5) * dx;
+      if (u - dx / 2 >= lo - tol && u + dx / 2 <= hi + tol) out.push_back(u);
+    }
+  };
+
+  // Target box.
+  const int nx = std::max(1, static_cast<int>(std::lround(tg.thickness_m / dx)));
+  front_x = -0.5 * nx * dx;
+  back_x = 0.5 * nx * dx;
+  const double ry =
+      scene.resolution.sph_region_y_m > 0 ? scene.resolution.sph_region_y_m : tg.size_y_m;
+  const double rz =
+      scene.resolution.sph_region_z_m > 0 ? scene.resolution.sph_region_z_m : tg.size_z_m;
+  double ylo = std::max(-tg.size_y_m / 2, iy - ry / 2),
+         yhi = std::min(tg.size_y_m / 2, iy + ry / 2);
+  double zlo = std::max(-tg.size_z_m / 2, iz - rz / 2),
+         zhi = std::min(tg.size_z_m / 2, iz + rz / 2);
+  const bool tie_ylo = ylo > -tg.size_y_m / 2 + tol, tie_yhi = yhi < tg.size_y_m / 2 - tol;
+  const bool tie_zlo = zlo > -tg.size_z_m / 2 + tol, tie_zhi = zhi < tg.size_z_m / 2 - tol;
+  if (ay.lo_on) ylo = std::max(ylo, ay.lo);
+  if (az.lo_on) zlo = std::max(zlo, az.lo);
+  if (ay.hi_on) yhi = std::min(yhi, ay.hi);
+  if (az.hi_on) zhi = std::min(zhi, az.hi);
+
+  // Projectile.
+  const double a = pr.angle_deg * std::numbers::pi / 180.0;
+  const double dir[3] = {std::cos(a), 0.0, std::sin(a)};
+  if (dir[0] < 0.02)
+    throw InputError("projectile.angle_deg", "must be below 88 degrees (grazing beyond)");
+  const double V = pr.velocity_m_s;
+  std::vector<double> px, py, pz;
+  {
+    const double R = pr.shape == Shape::sphere ? pr.diameter_m / 2 : pr.thickness_m / 2;
+    const double c[3] = {front_x - (R + dx) * dir[0], iy, iz - (R + dx) * dir[2]};
+    std::vector<double> ly, lz;
+    if (pr.shape == Shape::sphere) {
+      const double r = pr.diameter_m / 2;
+      double l0 = c[1] - r, l1 = c[1] + r, m0 = c[2] - r, m1 = c[2] + r;
+      if (ay.lo_on) l0 = std::max(l0, ay.lo);
+      if (ay.hi_on) l1 = std::min(l1, ay.hi);
+      if (az.lo_on) m0 = std::max(m0, az.lo);
+      if (az.hi_on) m1 = std::min(m1, az.hi);
+      // Centres within the sphere (not whole cells: a sphere of a few spacings
+      // keeps its particles).
+      auto centres = [&](double o, double lo, double hi, std::vector<double>& out) {
+        out.clear();
+        const auto j0 = static_cast<long>(std::ceil((lo - o) / dx - 0.5 - 1e-9));
+        const auto j1 = static_cast<long>(std::floor((hi - o) / dx - 0.5 + 1e-9));
+        for (long j = j0; j <= j1; ++j) out.push_back(o + (static_cast<double>(j) + 0.5) * dx);
+      };
+      centres(oy, l0 - dx / 2, l1 + dx / 2, ly);
+      centres(oz, m0 - dx / 2, m1 + dx / 2, lz);
+      if (ay.lo_on) std::erase_if(ly, [&](double u) { return u < ay.lo; });
+      if (az.lo_on) std::erase_if(lz, [&](double u) { return u < az.lo; });
+      if (ay.hi_on) std::erase_if(ly, [&](double u) { return u > ay.hi; });
+      if (az.hi_on) std::erase_if(lz, [&](double u) { return u > az.hi; });
+      const long kx = static_cast<long>(std::ceil(r / dx)) + 1;
+      for (long k = -kx; k <= kx; ++k)
+        for (double y : ly)
+          for (double z : lz) {
+            const double x = c[0] + static_cast<double>(k) * dx;
+            const double d2 =
+                (x - c[0]) * (x - c[0]) + (y - c[1]) * (y - c[1]) + (z - c[2]) * (z - c[2]);
+            if (d2 <= r * r * (1 + 1e-12)) {
+              px.push_back(x);
+              py.push_back(y);
+              pz.push_back(z);
+            }
+          }
+      // A sphere smaller than the lattice cell still gets its particle.
+      if (px.empty() && r > 0) {
+        px.push_back(c[0]);
+        py.push_back(ly.empty() ? c[1] : ly.front());
+        pz.push_back(lz.empty() ? c[2] : lz.front());
+      }
+    } else {
+      const double d = pr.diameter_m > 0 ? pr.diameter_m : std::max(tg.size_y_m, tg.size_z_m);
+      double l0 = iy - d / 2, l1 = iy + d / 2, m0 = iz - d / 2, m1 = iz + d / 2;
+      if (ay.lo_on) l0 = std::max(l0, ay.lo);
+      if (ay.hi_on) l1 = std::min(l1, ay.hi);
+      if (az.lo_on) m0 = std::max(m0, az.lo);
+      if (az.hi_on) m1 = std::min(m1, az.hi);
+      lattice(oy, l0, l1, ly);
+      lattice(oz, m0, m1, lz);
+      const int nt = std::max(1, static_cast<int>(std::lround(pr.thickness_m / dx)));
+      for (int k = 0; k < nt; ++k)
+        for (double y : ly)
+          for (double z : lz) {
+            px.push_back(c[0] + (k - 0.5 * (nt - 1)) * dx);
+            py.push_back(y);
+            pz.push_back(z);
+          }
+    }
+    if (px.empty()) throw InputError("projectile", "no SPH particle fits the projectile");
+    // Slide along the path until the surface gap to the plate is gap_spacings.
+    const double xmax = *std::max_element(px.begin(), px.end()) + dx / 2;
+    const double shift = (front_x - opt.gap_spacings * dx - xmax) / dir[0];
+    for (std::size_t i = 0; i < px.size(); ++i)
+      add_particle(px[i] + shift * dir[0], py[i], pz[i] + shift * dir[2], V * dir[0], 0.0,
+                   V * dir[2], 0);
+  }
+
+  // Target.
+  {
+    std::vector<double> ly, lz;
+    lattice(oy, ylo, yhi, ly);
+    lattice(oz, zlo, zhi, lz);
+    if (ly.empty() || lz.empty())
+      throw InputError("resolution.sph_region_y_m", "the SPH region holds no particle");
+    const bool tie = scene.physics.far_field == FarField::fe;
+    for (int k = 0; k < nx; ++k)
+      for (double y : ly)
+        for (double z : lz) {
+          const double x = (k - 0.5 * (nx - 1)) * dx;
+          if (tie && ((tie_ylo && !ay.lo_on && y - ylo < 2 * h) || (tie_yhi && yhi - y < 2 * h) ||
+                      (tie_zlo && !az.lo_on && z - zlo < 2 * h) || (tie_zhi && zhi - z < 2 * h)))
+            driven.push_back(P.size());
+          add_particle(x, y, z, 0.0, 0.0, 0.0, 1);
+        }
+  }
+}
+
+Solver::Impl::Impl(const Scene& sc, const SolverOptions& options)
+    : scene(sc), opt(options), models(pick_models(sc)) {
+  const auto& res = sc.resolution;
+  if (!(res.sph_spacing_m > 0) || !std::isfinite(res.sph_spacing_m))
+    throw InputError("resolution.sph_spacing_m", "must be positive");
+  if (!(res.smoothing_ratio >= 1.0 && res.smoothing_ratio <= 3.0))
+    throw InputError("resolution.smoothing_ratio", "must be in [1, 3]");
+  if (!(sc.time.cfl > 0 && sc.time.cfl <= 1.0)) throw InputError("time.cfl", "must be in (0, 1]");
+  if (!(sc.target.thickness_m > 0)) throw InputError("target.thickness_m", "must be positive");
+  if (sc.projectile.shape == Shape::sphere && !(sc.projectile.diameter_m > 0))
+    throw InputError("projectile.diameter_m", "must be positive for a sphere");
+  if (sc.projectile.shape == Shape::slab && !(sc.projectile.thickness_m > 0))
+    throw InputError("projectile.thickness_m", "must be positive for a slab");
+  if (!(opt.gap_spacings >= 0)) throw InputError("gap_spacings", "must be >= 0");
+  dx = res.sph_spacing_m;
+  h = res.smoothing_ratio * dx;
+  cfl = sc.time.cfl;
+  alpha = sc.physics.viscosity_alpha;
+  beta = sc.physics.viscosity_beta;
+  eps_as = sc.physics.artificial_stress;
+  xsph = sc.physics.xsph;
+  eps_xsph = sc.physics.xsph_epsilon;
+  inv_w_dx = 1.0 / models::CubicSpline3D{h}.w(dx);
+  const Material* mats[2] = {&sc.projectile.material, &sc.target.material};
+  for (int k = 0; k < 2; ++k) {
+    T0[static_cast<std::size_t>(k)] = mats[k]->reference_temperature_k;
+    cv[static_cast<std::size_t>(k)] =
+        mats[k]->specific_heat_j_kg_k > 0 ? mats[k]->specific_heat_j_kg_k : 1.0;
+  }
+  threads = opt.threads > 0 ? opt.threads : omp_get_max_threads();
+  build_particles();
+  const std::size_t n = P.size();
+  y_hard.assign(n, 0.0);
+  std::visit(
+      [&](const auto& m) {
+        using Str = typename std::decay_t<decltype(m)>::strength_type;
+        if constexpr (has_strength_v<Str>)
+          for (std::size_t i = 0; i < n; ++i) y_hard[i] = hardened(m.str[P.material[i]], 0.0);
+      },
+      models);
+  for (auto* v : {&ax, &ay_, &az_, &drho, &de, &xs_x, &xs_y, &xs_z, &dt_signal, &pvx, &pvy, &pvz,
+                  &prho, &pc, &pG})
+    v->assign(n, 0.0);
+  for (int k = 0; k < 6; ++k) {
+    sdot[k].assign(n, 0.0);
+    psig[k].assign(n, 0.0);
+    pR[k].assign(n, 0.0);
+    pS[k].assign(n, 0.0);
+  }
+  L.assign(9 * n, 0.0);
+  acc.resize(static_cast<std::size_t>(threads));
+  std::visit([&](const auto& m) { evaluate(m, 0.0); }, models);
+}
+
+// ---- neighbour search ------------------------------------------------------
+
+void Solver::Impl::build_ghosts() {
+  g_src.clear();
+  for (auto* v : {&g_x, &g_y, &g_z, &g_sy, &g_oy, &g_sz, &g_oz}) v->clear();
+  if (!ay.any() && !az.any()) return;
+  const double reach = 2.0 * h;
+  Image iy[16], iz[16];
+  const std::size_t n = P.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const int ny = axis_images(ay, P.y[i], reach, iy);
+    const int nz = axis_images(az, P.z[i], reach, iz);
+    if (ny == 1 && nz == 1) continue;
+    for (int a = 0; a < ny; ++a)
+      for (int b = 0; b < nz; ++b) {
+        if (a == 0 && b == 0) continue;
+        g_src.push_back(static_cast<std::uint32_t>(i));
+        g_x.push_back(P.x[i]);
+        g_y.push_back(iy[a].sign * P.y[i] + iy[a].offset);
+        g_z.push_back(iz[b].sign * P.z[i] + iz[b].offset);
+        g_sy.push_back(iy[a].sign);
+        g_oy.push_back(iy[a].offset);
+        g_sz.push_back(iz[b].sign);
+        g_oz.push_back(iz[b].offset);
+      }
+  }
+}
+
+void Solver::Impl::build_cells() {
+  const std::size_t n = P.size(), ns = nslots();
+  auto X = [&](std::size_t s) { return s < n ? P.x[s] : g_x[s - n]; };
+  auto Y = [&](std::size_t s) { return s < n ? P.y[s] : g_y[s - n]; };
+  auto Z = [&](std::size_t s) { return s < n ? P.z[s] : g_z[s - n]; };
+  double x0 = X(0), x1 = x0, y0 = Y(0), y1 = y0, z0 = Z(0), z1 = z0;
+  for (std::size_t s = 1; s < ns; ++s) {
+    x0 = std::min(x0, X(s)), x1 = std::max(x1, X(s));
+    y0 = std::min(y0, Y(s)), y1 = std::max(y1, Y(s));
+    z0 = std::min(z0, Z(s)), z1 = std::max(z1, Z(s));
+  }
+  cs = h;  // cell = h: the 2h support spans +-2 cells
+  bx = x0, by = y0, bz = z0;
+  const double lim = 1u << 20;
+  const double ex = (x1 - x0) / cs, ey = (y1 - y0) / cs, ez = (z1 - z0) / cs;
+  if (!(ex < lim && ey < lim && ez < lim)) {
+    // Name the particle farthest from the projectile's starting centre.
+    std::size_t worst = 0;
+    double dmax = -1.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double d = std::abs(P.x[i]) + std::abs(P.y[i]) + std::abs(P.z[i]);
+      if (!(d <= dmax)) dmax = d, worst = i;
+    }
+    fail_particle(worst, "position (escaped the domain)", dmax);
+  }
+  ncx = static_cast<std::uint64_t>(ex) + 1;
+  ncy = static_cast<std::uint64_t>(ey) + 1;
+  ncz = static_cast<std::uint64_t>(ez) + 1;
+  keys.resize(ns);
+  order.resize(ns);
+  for (std::size_t s = 0; s < ns; ++s) {
+    const auto cx = static_cast<std::uint64_t>((X(s) - x0) / cs);
+    const auto cy = static_cast<std::uint64_t>((Y(s) - y0) / cs);
+    const auto cz = static_cast<std::uint64_t>((Z(s) - z0) / cs);
+    keys[s] = key_of(std::min(cx, ncx - 1), std::min(cy, ncy - 1), std::min(cz, ncz - 1));
+    order[s] = static_cast<std::uint32_t>(s);
+  }
+  const int bits = static_cast<int>(std::bit_width(ncx * ncy * ncz));
+  radix_sort(keys, order, bits, tk, ti);
+  cell_key.clear();
+  cell_start.clear();
+  for (std::size_t k = 0; k < ns; ++k)
+    if (k == 0 || keys[k] != keys[k - 1]) {
+      cell_key.push_back(keys[k]);
+      cell_start.push_back(static_cast<std::uint32_t>(k));
+    }
+  cell_start.push_back(static_cast<std::uint32_t>(ns));
+  sx.resize(ns);
+  sy.resize(ns);
+  sz.resize(ns);
+  sghost.resize(ns);
+  for (std::size_t k = 0; k < ns; ++k) {
+    const std::size_t s = order[k];
+    sx[k] = X(s);
+    sy[k] = Y(s);
+    sz[k] = Z(s);
+    sghost[k] = s >= n;
+  }
+}
+
+// Slots of the cells with x index cx0..cx1 in row (cy, cz), searched from cell
+// from_cell on (all half-stencil rows lie after the current cell).
+std::pair<std::size_t, std::size_t> Solver::Impl::row(std::size_t from_cell, std::int64_t cx0,
+                                                      std::int64_t cx1, std::int64_t cy,
+                                                      std::int64_t cz) const {
+  const auto ka = key_of(static_cast<std::uint64_t>(cx0), static_cast<std::uint64_t>(cy),
+                         static_cast<std::uint64_t>(cz));
+  const auto kb = ka + static_cast<std::uint64_t>(cx1 - cx0);
+  const auto b = std::lower_bound(cell_key.begin() + static_cast<std::ptrdiff_t>(from_cell),
+                                  cell_key.end(), ka);
+  const auto e = std::upper_bound(b, cell_key.end(), kb);
+  return {cell_start[static_cast<std::size_t>(b - cell_key.begin())],
+          cell_start[static_cast<std::size_t>(e - cell_key.begin())]};
+}
+
+template <bool Str>
+void Solver::Impl::pack() {
+  const std::size_t n = P.size(), ns = nslots();
+  sd.resize(ns);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t k = 0; k < ns; ++k) {
+    const std::size_t s = order[k];
+    const std::size_t i = s < n ? s : g_src[s - n];
+    double fy = 1.0, fz = 1.0;
+    if (s >= n) fy = g_sy[s - n], fz = g_sz[s - n];
+    PairData& d = sd[k];
+    d.vx = pvx[i];
+    d.vy = fy * pvy[i];
+    d.vz = fz * pvz[i];
+    d.m = P.mass[i];
+    d.rho = prho[i];
+    d.c = pc[i];
+    d.vol = d.m / d.rho;
+    const double ir2 = 1.0 / (d.rho * d.rho);
+    if constexpr (Str) {
+      const double f[6] = {1.0, 1.0, 1.0, fy, fz, fy * fz};
+      for (int c = 0; c < 6; ++c) {
+        d.a[c] = f[c] * psig[c][i] * ir2;
+        d.r[c] = f[c] * pR[c][i];
+      }
+    } else {
+      d.a[0] = psig[0][i] * ir2;
+      d.r[0] = pR[0][i];
+    }
+  }
+}
+
+// ---- pair pass -------------------------------------------------------------
+
+template <bool Str, bool AS, bool XS, bool IGhost>
+void Solver::Impl::pair_cell(std::size_t c, double* A) {
+  const auto key = cell_key[c];
+  const auto cx = static_cast<std::int64_t>(key % ncx);
+  const auto cy = static_cast<std::int64_t>((key / ncx) % ncy);
+  const auto cz = static_cast<std::int64_t>(key / (ncx * ncy));
+  const std::int64_t NX = static_cast<std::int64_t>(ncx), NY = static_cast<std::int64_t>(ncy),
+                     NZ = static_cast<std::int64_t>(ncz);
+  const std::int64_t x0 = std::max<std::int64_t>(cx - 2, 0), x1 = std::min(cx + 2, NX - 1);
+  std::pair<std::size_t, std::size_t> rows[13];
+  int nr = 0;
+  rows[nr++] = row(c, cx, x1, cy, cz);  // own row, from this cell on
+  for (std::int64_t dz = 0; dz <= 2; ++dz)
+    for (std::int64_t dy = dz == 0 ? 1 : -2; dy <= 2; ++dy) {
+      const std::int64_t yy = cy + dy, zz = cz + dz;
+      if (yy < 0 || yy >= NY || zz >= NZ) continue;
+      auto r = row(c, x0, x1, yy, zz);
+      if (r.first < r.second) rows[nr++] = r;
+    }
+
+  const models::CubicSpline3D kern{h};
+  const double h2 = h * h, s2 = 4.0 * h2, kn = kern.norm(), ih = 1.0 / h;
+  const double gq1 = kn / h2, gq2 = -0.5 * kn * ih;
+  const double eta2 = 0.01 * h2;
+  const double* __restrict X = sx.data();
+  const double* __restrict Yp = sy.data();
+  const double* __restrict Zp = sz.data();
+  const PairData* __restrict D = sd.data();
+  const std::uint8_t* G = sghost.data();
+
+  for (std::size_t i = cell_start[c]; i < cell_start[c + 1]; ++i) {
+    if constexpr (IGhost) {
+      if (!G[i]) continue;
+    } else {
+      if (G[i]) continue;
+    }
+    const double xi = X[i], yi = Yp[i], zi = Zp[i];
+    const PairData& di = D[i];
+    double a_rho = 0, a_x = 0, a_y = 0, a_z = 0, a_e = 0, a_mu = 0, a_v2 = 0;
+    double l[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    double xs[3] = {0, 0, 0};
+    for (int r = 0; r < nr; ++r) {
+      const std::size_t jb = r == 0 ? i + 1 : rows[r].first, je = rows[r].second;
+      for (std::size_t j = jb; j < je; ++j) {
+        const double dxx = xi - X[j], dyy = yi - Yp[j], dzz = zi - Zp[j];
+        const double r2 = dxx * dxx + dyy * dyy + dzz * dzz;
+        if (r2 >= s2) continue;
+        if constexpr (IGhost) {
+          if (G[j]) continue;
+        }
+        const PairData& dj = D[j];
+        const double rr = std::sqrt(r2);
+        const double q = rr * ih;
+        double f;  // (1/r) dW/dr
+        double w = 0.0;
+        if (q < 1.0) {
+          f = gq1 * (-2.0 + 1.5 * q);
+          if constexpr (AS || XS) w = kn * (2.0 / 3.0 - q * q + 0.5 * q * q * q);
+        } else {
+          const double tq = 2.0 - q;
+          f = gq2 * tq * tq / rr;
+          if constexpr (AS || XS) w = kn * tq * tq * tq / 6.0;
+        }
+        const double gx = f * dxx, gy = f * dyy, gz = f * dzz;
+        const double vx = di.vx - dj.vx, vy = di.vy - dj.vy, vz = di.vz - dj.vz;
+        const double vr = vx * dxx + vy * dyy + vz * dzz;
+        double pi_ij = 0.0;
+        if (vr < 0.0) {
+          const double mu = h * vr / (r2 + eta2);
+          pi_ij = (-alpha * 0.5 * (di.c + dj.c) * mu + beta * mu * mu) * 2.0 / (di.rho + dj.rho);
+          a_mu = std::max(a_mu, -mu);
+          A[j * kAccStride + kAccMu] = std::max(A[j * kAccStride + kAccMu], -mu);
+        }
+        const double v2 = vx * vx + vy * vy + vz * vz;
+        a_v2 = std::max(a_v2, v2);
+        A[j * kAccStride + kAccV2] = std::max(A[j * kAccStride + kAccV2], v2);
+        double tx, ty, tz;
+        if constexpr (Str) {
+          double T[6];
+          for (int k = 0; k < 6; ++k) T[k] = di.a[k] + dj.a[k];
+          if constexpr (AS) {
+            const double fr = w * inv_w_dx, f4 = (fr * fr) * (fr * fr);
+            for (int k = 0; k < 6; ++k) T[k] += f4 * (di.r[k] + dj.r[k]);
+          }
+          T[XX] -= pi_ij, T[YY] -= pi_ij, T[ZZ] -= pi_ij;
+          tx = T[XX] * gx + T[XY] * gy + T[XZ] * gz;
+          ty = T[XY] * gx + T[YY] * gy + T[YZ] * gz;
+          tz = T[XZ] * gx + T[YZ] * gy + T[ZZ] * gz;
+        } else {
+          double T = di.a[0] + dj.a[0] - pi_ij;
+          if constexpr (AS) {
+            const double fr = w * inv_w_dx, f4 = (fr * fr) * (fr * fr);
+            T += f4 * (di.r[0] + dj.r[0]);
+          }
+          tx = T * gx, ty = T * gy, tz = T * gz;
+        }
+        const double we = -0.5 * (vx * tx + vy * ty + vz * tz);
+        const double vg = vx * gx + vy * gy + vz * gz;
+        double* Aj = A + j * kAccStride;
+        a_rho += dj.m * vg;
+        Aj[kAccRho] += di.m * vg;
+        a_x += dj.m * tx, a_y += dj.m * ty, a_z += dj.m * tz;
+        Aj[kAccAx] -= di.m * tx, Aj[kAccAy] -= di.m * ty, Aj[kAccAz] -= di.m * tz;
+        a_e += dj.m * we;
+        Aj[kAccE] += di.m * we;
+        if constexpr (Str) {
+          const double v[3] = {vx, vy, vz}, g[3] = {gx, gy, gz};
+          for (int p = 0; p < 3; ++p)
+            for (int q2 = 0; q2 < 3; ++q2) {
+              const double vg2 = v[p] * g[q2];
+              l[3 * p + q2] -= dj.vol * vg2;
+              Aj[kAccL + 3 * p + q2] -= di.vol * vg2;
+            }
+        }
+        if constexpr (XS) {
+          const double kw = w * 2.0 / (di.rho + dj.rho);
+          xs[0] -= dj.m * kw * vx, xs[1] -= dj.m * kw * vy, xs[2] -= dj.m * kw * vz;
+          Aj[kAccXs] += di.m * kw * vx, Aj[kAccXs + 1] += di.m * kw * vy,
+              Aj[kAccXs + 2] += di.m * kw * vz;
+        }
+      }
+    }
+    double* Ai = A + i * kAccStride;
+    Ai[kAccRho] += a_rho;
+    Ai[kAccAx] += a_x, Ai[kAccAy] += a_y, Ai[kAccAz] += a_z;
+    Ai[kAccE] += a_e;
+    Ai[kAccMu] = std::max(Ai[kAccMu], a_mu);
+    Ai[kAccV2] = std::max(Ai[kAccV2], a_v2);
+    if constexpr (Str)
+      for (int k = 0; k < 9; ++k) Ai[kAccL + k] += l[k];
+    if constexpr (XS)
+      for (int k = 0; k < 3; ++k) Ai[kAccXs + k] += xs[k];
+  }
+}
+
+template <bool Str, bool AS, bool XS>
+void Solver::Impl::pair_pass() {
+  const std::size_t ns = nslots(), nc = cell_key.size();
+  const bool ghosts = !g_src.empty();
+#pragma omp parallel num_threads(threads)
+  {
+    const auto th = static_cast<std::size_t>(omp_get_thread_num());
+    auto& buf = acc[th];
+    buf.assign(ns * kAccStride, 0.0);
+    double* A = buf.data();
+#pragma omp for schedule(static, 16)
+    for (std::size_t c = 0; c < nc; ++c) {
+      pair_cell<Str, AS, XS, false>(c, A);
+      if (ghosts) pair_cell<Str, AS, XS, true>(c, A);
+    }
+  }
+  reduce<Str>();
+}
+
+template <bool Str>
+void Solver::Impl::reduce() {
+  const std::size_t n = P.size(), ns = nslots();
+  const auto nt = static_cast<std::size_t>(threads);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t k = 0; k < ns; ++k) {
+    const std::size_t i = order[k];
+    if (i >= n) continue;
+    double s[kAccStride];
+    const double* a0 = acc[0].data() + k * kAccStride;
+    for (int c = 0; c < kAccStride; ++c) s[c] = a0[c];
+    for (std::size_t th = 1; th < nt; ++th) {
+      const double* a = acc[th].data() + k * kAccStride;
+      const double mu = std::max(s[kAccMu], a[kAccMu]), v2 = std::max(s[kAccV2], a[kAccV2]);
+      for (int c = 0; c < kAccStride; ++c) s[c] += a[c];
+      s[kAccMu] = mu;
+      s[kAccV2] = v2;
+    }
+    drho[i] = s[kAccRho];
+    ax[i] = s[kAccAx];
+    ay_[i] = s[kAccAy];
+    az_[i] = s[kAccAz];
+    de[i] = s[kAccE];
+    if constexpr (Str)
+      for (int c = 0; c < 9; ++c) L[9 * i + static_cast<std::size_t>(c)] = s[kAccL + c];
+    xs_x[i] = eps_xsph * s[kAccXs];
+    xs_y[i] = eps_xsph * s[kAccXs + 1];
+    xs_z[i] = eps_xsph * s[kAccXs + 2];
+    const double sig = pc[i] + std::sqrt(s[kAccV2]) + 1.2 * (alpha * pc[i] + beta * s[kAccMu]);
+    dt_signal[i] = sig;
+  }
+}
+
+// ---- constitutive update ----------------------------------------------------
+
+// The state the pair pass sees: v, rho, e, s advanced by `half` with the last
+// rates (half = dt/2: the predicted end-of-step state; 0 at setup).
+template <class M>
+void Solver::Impl::predict(const M& m, double half) {
+  using Str = typename M::strength_type;
+  constexpr bool kStr = has_strength_v<Str>;
+  const std::size_t n = P.size();
+  const bool as = eps_as > 0;
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const int mat = P.material[i];
+    pvx[i] = P.vx[i] + half * ax[i];
+    pvy[i] = P.vy[i] + half * ay_[i];
+    pvz[i] = P.vz[i] + half * az_[i];
+    const double rho = P.rho[i] + half * drho[i];
+    const double e = P.e[i] + half * de[i];
+    prho[i] = rho;
+    const auto st = models::evaluate(m.eos[mat], rho, e);
+    double p = st.p;
+    const bool failed = P.damage[i] > 0.0;
+    double c2 = st.c2;
+    Sym6 sig{};
+    if constexpr (kStr) {
+      Sym6 s;
+      for (int k = 0; k < 6; ++k) s[k] = P.s[k][i] + half * sdot[k][i];
+      const double temp = T0[mat] + e / cv[mat];
+      const auto gy = strength_of(m.str[mat], p, rho / m.eos[mat].rho0, temp, y_hard[i]);
+      if (failed) {
+        s = Sym6{};
+      } else {
+        models::radial_return(s, gy.Y, gy.G);
+      }
+      pG[i] = failed ? 0.0 : gy.G;
+      c2 += 4.0 * pG[i] / (3.0 * rho);
+      for (int k = 0; k < 6; ++k) pS[k][i] = s[k];
+      sig = s;
+    }
+    if (failed) p = std::max(p, 0.0);
+    sig[XX] -= p, sig[YY] -= p, sig[ZZ] -= p;
+    pc[i] = std::sqrt(c2);
+    if constexpr (kStr) {
+      for (int k = 0; k < 6; ++k) psig[k][i] = sig[k];
+    } else {
+      psig[0][i] = -p;
+    }
+    // Artificial stress (Gray, Monaghan & Swift 2001): R = -eps sum over the
+    // tensile principal stresses of sigma'/rho^2 along their directions.
+    if (as) {
+      const double ir2 = 1.0 / (rho * rho);
+      if constexpr (kStr) {
+        Eigen::Matrix3d S;
+        S << sig[XX], sig[XY], sig[XZ], sig[XY], sig[YY], sig[YZ], sig[XZ], sig[YZ], sig[ZZ];
+        double R[6] = {0, 0, 0, 0, 0, 0};
+        // Cheap reject: no tension anywhere (Gershgorin).
+        const double g = std::max({sig[XX] + std::abs(sig[XY]) + std::abs(sig[XZ]),
+                                   sig[YY] + std::abs(sig[XY]) + std::abs(sig[YZ]),
+                                   sig[ZZ] + std::abs(sig[XZ]) + std::abs(sig[YZ])});
+        if (g > 0.0) {
+          Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+          es.computeDirect(S);
+          const auto& ev = es.eigenvalues();
+          const auto& Q = es.eigenvectors();
+          for (int k = 0; k < 3; ++k) {
+            if (ev[k] <= 0.0) continue;
+            const double rk = -eps_as * ev[k] * ir2;
+            R[XX] += rk * Q(0, k) * Q(0, k);
+            R[YY] += rk * Q(1, k) * Q(1, k);
+            R[ZZ] += rk * Q(2, k) * Q(2, k);
+            R[XY] += rk * Q(0, k) * Q(1, k);
+            R[XZ] += rk * Q(0, k) * Q(2, k);
+            R[YZ] += rk * Q(1, k) * Q(2, k);
+          }
+        }
+        for (int k = 0; k < 6; ++k) pR[k][i] = R[k];
+      } else {
+        pR[0][i] = p < 0.0 ? eps_as * p * ir2 : 0.0;
+      }
+    }
+  }
+}
+
+// End of step: v, rho, e, s advanced by the second half with the new rates,
+// then EOS, strength (radial return, hardening) and failure.
+template <class M>
+void Solver::Impl::finish(const M& m, double half) {
+  using Str = typename M::strength_type;
+  using Fail = typename M::failure_type;
+  constexpr bool kStr = has_strength_v<Str>;
+  constexpr bool kFail = !std::is_same_v<Fail, models::NoFailure>;
+  const std::size_t n = P.size();
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const int mat = P.material[i];
+    if (!driven_active || !std::binary_search(driven.begin(), driven.end(), i)) {
+      P.vx[i] += half * ax[i];
+      P.vy[i] += half * ay_[i];
+      P.vz[i] += half * az_[i];
+    }
+    P.rho[i] += half * drho[i];
+    P.e[i] += half * de[i];
+    const double rho = P.rho[i], e = P.e[i];
+    const auto st = models::evaluate(m.eos[mat], rho, e);
+    double p = st.p;
+    const double temp = T0[mat] + e / cv[mat];
+    P.temperature[i] = temp;
+    bool failed = P.damage[i] > 0.0;
+    Sym6 s{};
+    if constexpr (kStr) {
+      for (int k = 0; k < 6; ++k) s[k] = P.s[k][i] + half * sdot[k][i];
+      if (!failed) {
+        const auto gy = strength_of(m.str[mat], p, rho / m.eos[mat].rho0, temp, y_hard[i]);
+        const double dep = models::radial_return(s, gy.Y, gy.G);
+        if (dep > 0.0) {
+          P.eps_p[i] += dep;
+          y_hard[i] = hardened(m.str[mat], P.eps_p[i]);
+        }
+      }
+    }
+    if constexpr (kFail) {
+      if (!failed) {
+        Sym6 sig = s;
+        sig[XX] -= p, sig[YY] -= p, sig[ZZ] -= p;
+        if (models::fails(m.fail[mat], sig)) {
+          failed = true;
+          P.damage[i] = 1.0;
+        }
+      }
+    }
+    if (failed) {
+      s = Sym6{};
+      p = std::max(p, 0.0);
+    }
+    if constexpr (kStr)
+      for (int k = 0; k < 6; ++k) P.s[k][i] = s[k];
+    P.p[i] = p;
+  }
+}
+
+// Rates at the current positions and the state predicted `half` ahead.
+template <class M>
+void Solver::Impl::evaluate(const M& m, double half) {
+  using Str = typename M::strength_type;
+  constexpr bool kStr = has_strength_v<Str>;
+  predict(m, half);
+  build_ghosts();
+  build_cells();
+  pack<kStr>();
+  const bool as = eps_as > 0;
+  if (as && xsph)
+    pair_pass<kStr, true, true>();
+  else if (as)
+    pair_pass<kStr, true, false>();
+  else if (xsph)
+    pair_pass<kStr, false, true>();
+  else
+    pair_pass<kStr, false, false>();
+  if constexpr (kStr) {
+    const std::size_t n = P.size();
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      Sym6 s;
+      for (int k = 0; k < 6; ++k) s[k] = pS[k][i];
+      const Sym6 r = models::jaumann_rate(s, &L[9 * i], pG[i]);
+      for (int k = 0; k < 6; ++k) sdot[k][i] = r[k];
+    }
+  }
+  double smax = 0.0;
+  for (double v : dt_signal) smax = std::max(smax, v);
+  dt_stable = smax > 0 ? cfl * h / smax : std::numeric_limits<double>::infinity();
+}
+
+// ---- time stepping ----------------------------------------------------------
+
+void Solver::Impl::half_kick(double half, bool with_s) {
+  const std::size_t n = P.size();
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!driven_active || !std::binary_search(driven.begin(), driven.end(), i)) {
+      P.vx[i] += half * ax[i];
+      P.vy[i] += half * ay_[i];
+      P.vz[i] += half * az_[i];
+    }
+    P.rho[i] += half * drho[i];
+    P.e[i] += half * de[i];
+    if (with_s)
+      for (int k = 0; k < 6; ++k) P.s[k][i] += half * sdot[k][i];
+  }
+}
+
+void Solver::Impl::drift(double dt) {
+  const std::size_t n = P.size();
+  const bool planes = ay.any() || az.any();
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    P.x[i] += dt * (P.vx[i] + xs_x[i]);
+    P.y[i] += dt * (P.vy[i] + xs_y[i]);
+    P.z[i] += dt * (P.vz[i] + xs_z[i]);
+    if (planes) {
+      keep_inside(ay, P.y[i], P.vy[i]);
+      keep_inside(az, P.z[i], P.vz[i]);
+    }
+  }
+}
+
+void Solver::Impl::fail_particle(std::size_t i, const char* what, double v) const {
+  std::ostringstream os;
+  os << "step " << nsteps + 1 << ", particle " << i << " ("
+     << (P.material[i] == 0 ? "projectile" : "target") << ", x=" << fmt_g(P.x[i])
+     << " y=" << fmt_g(P.y[i]) << " z=" << fmt_g(P.z[i]) << " m), " << what << ": " << fmt_g(v);
+  throw NumericalError(os.str());
+}
+
+void Solver::Impl::check_state() const {
+  const std::size_t n = P.size();
+  std::size_t bad = n;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(min : bad)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double sum = P.x[i] + P.y[i] + P.z[i] + P.vx[i] + P.vy[i] + P.vz[i] + P.e[i] + P.p[i] +
+                       P.s[0][i] + P.s[1][i] + P.s[2][i] + P.s[3][i] + P.s[4][i] + P.s[5][i];
+    if (!std::isfinite(sum) || !(P.rho[i] > 0.0) || !std::isfinite(P.rho[i]))
+      bad = std::min(bad, i);
+  }
+  if (bad == n) return;
+  const std::size_t i = bad;
+  const std::pair<const char*, double> q[] = {
+      {"density", P.rho[i]}, {"x", P.x[i]},   {"y", P.y[i]},   {"z", P.z[i]},
+      {"vx", P.vx[i]},       {"vy", P.vy[i]}, {"vz", P.vz[i]}, {"internal energy", P.e[i]},
+      {"pressure", P.p[i]}};
+  for (const auto& [name, v] : q)
+    if (!std::isfinite(v) || (name == q[0].first && !(v > 0))) fail_particle(i, name, v);
+  fail_particle(i, "deviatoric stress", P.s[0][i] + P.s[1][i] + P.s[3][i] + P.s[4][i] + P.s[5][i]);
+}
+
+// ============================================================================
+
+Solver::Solver(const Scene& scene, const SolverOptions& options)
+    : impl_(std::make_unique<Impl>(scene, options)) {}
+Solver::~Solver() = default;
+Solver::Solver(Solver&&) noexcept = default;
+Solver& Solver::operator=(Solver&&) noexcept = default;
+
+double Solver::stable_dt() const {
+  return impl_->dt_stable;
+}
+double Solver::time() const {
+  return impl_->t;
+}
+std::size_t Solver::steps() const {
+  return impl_->nsteps;
+}
+std::size_t Solver::size() const {
+  return impl_->P.size();
+}
+const Particles& Solver::particles() const {
+  return impl_->P;
+}
+double Solver::spacing() const {
+  return impl_->dx;
+}
+double Solver::smoothing_length() const {
+  return impl_->h;
+}
+double Solver::front_face_x() const {
+  return impl_->front_x;
+}
+double Solver::back_face_x() const {
+  return impl_->back_x;
+}
+
+void Solver::advance(double dt) {
+  Impl& s = *impl_;
+  if (!(dt > 0) || !std::isfinite(dt))
+    throw NumericalError("step " + std::to_string(s.nsteps + 1) + ": time step " + fmt_g(dt) +
+                         " is not positive");
+  const double half = 0.5 * dt;
+  std::visit(
+      [&](const auto& m) {
+        using Str = typename std::decay_t<decltype(m)>::strength_type;
+        s.half_kick(half, has_strength_v<Str>);
+        s.drift(dt);
+        s.evaluate(m, half);
+        s.finish(m, half);
+      },
+      s.models);
+  if (s.driven_active) {
+    double w = 0.0;
+    for (std::size_t i : s.driven)
+      w -= dt * s.P.mass[i] * (s.ax[i] * s.P.vx[i] + s.ay_[i] * s.P.vy[i] + s.az_[i] * s.P.vz[i]);
+    s.boundary_work += w;
+  }
+  s.check_state();
+  s.t += dt;
+  ++s.nsteps;
+}
+
+EnergyBudget Solver::energy() const {
+  const Particles& P = impl_->P;
+  EnergyBudget b;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    b.kinetic_j += 0.5 * P.mass[i] * (P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i] + P.vz[i] * P.vz[i]);
+    b.internal_j += P.mass[i] * P.e[i];
+  }
+  b.boundary_work_j = impl_->boundary_work;
+  return b;
+}
+
+PointSample Solver::sample(double x, double y, double z) const {
+  const Impl& s = *impl_;
+  PointSample out;
+  const Particles& P = s.P;
+  const std::size_t n = P.size();
+  const double reach = 2.0 * s.h;
+  const models::CubicSpline3D kern{s.h};
+  const double ex = (x - s.bx) / s.cs, ey = (y - s.by) / s.cs, ez = (z - s.bz) / s.cs;
+  const double NX = static_cast<double>(s.ncx), NY = static_cast<double>(s.ncy),
+               NZ = static_cast<double>(s.ncz);
+  if (ex < -2 || ey < -2 || ez < -2 || ex > NX + 2 || ey > NY + 2 || ez > NZ + 2) return out;
+  const auto cx = static_cast<std::int64_t>(std::floor(ex));
+  const auto cy = static_cast<std::int64_t>(std::floor(ey));
+  const auto cz = static_cast<std::int64_t>(std::floor(ez));
+  double wsum = 0, vsum = 0, f[12] = {}, um[3] = {}, Mx[9] = {}, Au[9] = {};
+  struct Nb {
+    std::size_t i;
+    double sy, oy, sz, oz, vol, w, g[3];
+    double xj, yj, zj;
+  };
+  std::vector<Nb> nbs;
+  for (std::int64_t dz = -2; dz <= 2; ++dz)
+    for (std::int64_t dy = -2; dy <= 2; ++dy) {
+      const std::int64_t yy = cy + dy, zz = cz + dz;
+      if (yy < 0 || zz < 0 || yy >= static_cast<std::int64_t>(s.ncy) ||
+          zz >= static_cast<std::int64_t>(s.ncz))
+        continue;
+      const std::int64_t x0 = std::max<std::int64_t>(cx - 2, 0),
+                         x1 = std::min<std::int64_t>(cx + 2, static_cast<std::int64_t>(s.ncx) - 1);
+      if (x0 > x1) continue;
+      const auto r = s.row(0, x0, x1, yy, zz);
+      for (std::size_t k = r.first; k < r.second; ++k) {
+        const double ddx = x - s.sx[k], ddy = y - s.sy[k], ddz = z - s.sz[k];
+        const double r2 = ddx * ddx + ddy * ddy + ddz * ddz;
+        if (r2 >= reach * reach) continue;
+        const std::size_t sl = s.order[k];
+        Nb nb;
+        nb.i = sl < n ? sl : s.g_src[sl - n];
+        nb.sy = sl < n ? 1.0 : s.g_sy[sl - n];
+        nb.oy = sl < n ? 0.0 : s.g_oy[sl - n];
+        nb.sz = sl < n ? 1.0 : s.g_sz[sl - n];
+        nb.oz = sl < n ? 0.0 : s.g_oz[sl - n];
+        // Current positions (the sorted copy is from the last rate evaluation,
+        // i.e. the current positions too).
+        nb.xj = s.sx[k], nb.yj = s.sy[k], nb.zj = s.sz[k];
+        nb.vol = P.mass[nb.i] / P.rho[nb.i];
+        nb.w = kern.w(std::sqrt(r2));
+        kern.grad(ddx, ddy, ddz, nb.g);
+        nbs.push_back(nb);
+      }
+    }
+  for (const Nb& nb : nbs) {
+    const std::size_t i = nb.i;
+    const double vw = nb.vol * nb.w;
+    wsum += vw;
+    vsum += vw;
+    const double fy = nb.sy, fz = nb.sz;
+    const double vals[12] = {P.p[i],
+                             P.rho[i],
+                             P.vx[i],
+                             fy * P.vy[i],
+                             fz * P.vz[i],
+                             P.s[XX][i] - P.p[i],
+                             P.s[YY][i] - P.p[i],
+                             P.s[ZZ][i] - P.p[i],
+                             fy * P.s[XY][i],
+                             fz * P.s[XZ][i],
+                             fy * fz * P.s[YZ][i],
+                             0.0};
+    for (int k = 0; k < 11; ++k) f[k] += vw * vals[k];
+  }
+  if (vsum < 0.3) return out;
+  for (int k = 0; k < 11; ++k) f[k] /= wsum;
+  // Displacement field u = x - x0 of each neighbour (images map x0 like x).
+  auto disp = [&](const Nb& nb, double u[3]) {
+    const std::size_t i = nb.i;
+    u[0] = nb.xj - P.x0[i];
+    u[1] = nb.yj - (nb.sy * P.y0[i] + nb.oy);
+    u[2] = nb.zj - (nb.sz * P.z0[i] + nb.oz);
+  };
+  for (const Nb& nb : nbs) {
+    double u[3];
+    disp(nb, u);
+    for (int a = 0; a < 3; ++a) um[a] += nb.vol * nb.w * u[a] / wsum;
+  }
+  // grad u M = sum V_j (u_j - u) (x) grad W, M = sum V_j (x_j - x) (x) grad W,
+  // with grad W taken with respect to the sample point.
+  for (const Nb& nb : nbs) {
+    double u[3];
+    disp(nb, u);
+    const double d[3] = {nb.xj - x, nb.yj - y, nb.zj - z};
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        Mx[3 * a + b] += nb.vol * d[a] * nb.g[b];
+        Au[3 * a + b] += nb.vol * (u[a] - um[a]) * nb.g[b];
+      }
+  }
+  Eigen::Matrix3d M = Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(Mx);
+  Eigen::Matrix3d Am = Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(Au);
+  Eigen::Matrix3d G = Eigen::Matrix3d::Zero();
+  if (std::abs(M.determinant()) > 1e-6) G = Am * M.inverse();
+  out.valid = true;
+  out.p = f[0];
+  out.rho = f[1];
+  out.vx = f[2];
+  out.vy = f[3];
+  out.vz = f[4];
+  for (int k = 0; k < 6; ++k) out.stress[static_cast<std::size_t>(k)] = f[5 + k];
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      out.displacement_gradient[static_cast<std::size_t>(3 * a + b)] = G(a, b);
+  return out;
+}
+
+std::vector<std::string> Solver::effects() const {
+  const Scene& sc = impl_->scene;
+  std::vector<std::string> e{"sph"};
+  e.push_back(sc.physics.eos == EosKind::shock ? "shock_eos" : "linear_eos");
+  if (sc.physics.strength == StrengthKind::steinberg_guinan) {
+    e.push_back("steinberg_guinan");
+    if (sc.physics.thermal) e.push_back("thermal_softening");
+  } else if (sc.physics.strength == StrengthKind::elastic_plastic) {
+    e.push_back("elastic_plastic");
+  }
+  if (sc.physics.failure == FailureKind::principal_stress) e.push_back("principal_stress_failure");
+  if (impl_->alpha > 0 || impl_->beta > 0) e.push_back("artificial_viscosity");
+  if (impl_->eps_as > 0) e.push_back("artificial_stress");
+  if (impl_->xsph) e.push_back("xsph");
+  if (sc.physics.symmetry_y) e.push_back("symmetry_y");
+  if (sc.physics.symmetry_z) e.push_back("symmetry_z");
+  if (sc.physics.lateral_periodic) e.push_back("lateral_periodic");
+  return e;
+}
+
+std::span<const std::size_t> Solver::driven_particles() const {
+  return impl_->driven;
+}
+
+void Solver::set_driven_state(std::span<const double> pos, std::span<const double> vel) {
+  Impl& s = *impl_;
+  const std::size_t nd = s.driven.size();
+  if (pos.size() != 3 * nd || vel.size() != 3 * nd)
+    throw std::invalid_argument("set_driven_state: expected 3 values per driven particle");
+  double w = 0.0;
+  for (std::size_t k = 0; k < nd; ++k) {
+    const std::size_t i = s.driven[k];
+    const double v0 = s.P.vx[i] * s.P.vx[i] + s.P.vy[i] * s.P.vy[i] + s.P.vz[i] * s.P.vz[i];
+    s.P.x[i] = pos[3 * k], s.P.y[i] = pos[3 * k + 1], s.P.z[i] = pos[3 * k + 2];
+    s.P.vx[i] = vel[3 * k], s.P.vy[i] = vel[3 * k + 1], s.P.vz[i] = vel[3 * k + 2];
+    const double v1 = s.P.vx[i] * s.P.vx[i] + s.P.vy[i] * s.P.vy[i] + s.P.vz[i] * s.P.vz[i];
+    w += 0.5 * s.P.mass[i] * (v1 - v0);
+  }
+  s.boundary_work += w;
+  s.driven_active = nd > 0;
+}
+
+std::vector<double> Solver::driven_forces() const {
+  const Impl& s = *impl_;
+  std::vector<double> f;
+  f.reserve(3 * s.driven.size());
+  for (std::size_t i : s.driven) {
+    f.push_back(s.P.mass[i] * s.ax[i]);
+    f.push_back(s.P.mass[i] * s.ay_[i]);
+    f.push_back(s.P.mass[i] * s.az_[i]);
+  }
+  return f;
+}
+
+}  // namespace hvi::sim::sph
