@@ -1,0 +1,138 @@
+// The hvi command as other programs call it: exit codes, one-line errors, and
+// the files of DESIGN.md.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string err;
+};
+
+Result run(const std::string& args) {
+  const fs::path err = fs::temp_directory_path() / "hvi_cli_test.err";
+  const std::string cmd = std::string(HVI_EXE) + " " + args + " >/dev/null 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  Result r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  r.err = ss.str();
+  return r;
+}
+
+std::string data(const std::string& rel) {
+  return std::string(HVI_DATA_DIR) + "/" + rel;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ =
+        fs::temp_directory_path() /
+        ("hvi_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return (dir_ / name).string();
+  }
+  // Bad input: exit 2, exactly one line on stderr starting "hvi: error: ".
+  void expect_bad_input(const std::string& args, const std::string& fragment) {
+    const Result r = run(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("hvi: error: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
+  }
+  fs::path dir_;
+};
+
+TEST_F(Cli, DispersionAcceptance) {
+  const std::string out = (dir_ / "c.csv").string();
+  ASSERT_EQ(run("dispersion --material al2024 --thickness 0.002 --fmax 2e6 --out " + out).code, 0);
+  std::ifstream in(out);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "f_hz,mode,phase_m_s,group_m_s");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* mode : {",S0,", ",S1,", ",S2,", ",A0,", ",A1,", ",A2,"})
+    EXPECT_NE(text.find(mode), std::string::npos) << mode;
+  expect_bad_input("dispersion --material nosuch --thickness 0.002 --out " + out, "nosuch");
+  expect_bad_input("dispersion --material al2024 --thickness -1 --out " + out, "thickness");
+}
+
+TEST_F(Cli, PickAndAnalyzeAcceptance) {
+  const std::string traces = data("traces/example/traces.csv");
+  ASSERT_TRUE(fs::exists(traces));
+  const std::string arrivals = (dir_ / "a.csv").string();
+  ASSERT_EQ(run("pick " + traces + " --method aic --out " + arrivals).code, 0);
+  std::ifstream in(arrivals);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "id,arrival_s,quality");
+  const fs::path an = dir_ / "an";
+  ASSERT_EQ(
+      run("analyze " + traces + " --material al2024 --thickness 0.002 --out " + an.string()).code,
+      0);
+  std::ifstream jf(an / "analysis.json");
+  const auto j = nlohmann::json::parse(jf);
+  ASSERT_TRUE(j.contains("traces"));
+  ASSERT_FALSE(j["traces"].empty());
+  for (const auto& t : j["traces"]) {
+    for (const char* key : {"id", "arrival_s", "peak_frequency_hz", "energy_fraction_below_1mhz"})
+      EXPECT_TRUE(t.contains(key)) << key;
+    if (t.contains("S0")) {
+      EXPECT_TRUE(t.contains("A0"));
+      EXPECT_TRUE(t["S0"].contains("peak_frequency_hz"));
+      EXPECT_TRUE(t["A0"].contains("energy_fraction_below_1mhz"));
+    }
+    for (const auto& [key, image] : t["images"].items())
+      EXPECT_TRUE(fs::exists(an / image.get<std::string>())) << image;
+  }
+}
+
+TEST_F(Cli, BadTraceFilesExit2WithOneLine) {
+  const std::string out = (dir_ / "a.csv").string();
+  expect_bad_input("pick " + write("empty.csv", "") + " --out " + out, "empty.csv: empty file");
+  expect_bad_input("pick " + write("hdr.csv", "t,a\n0,1\n") + " --out " + out, "hdr.csv:1");
+  expect_bad_input("pick " + write("rag.csv", "time_s,a,b\n0,1,2\n1e-7,1\n") + " --out " + out,
+                   "rag.csv:3");
+  expect_bad_input("pick " + write("txt.csv", "time_s,a\n0,1\n1e-7,abc\n") + " --out " + out,
+                   "txt.csv:3");
+  expect_bad_input("pick " + write("nan.csv", "time_s,a\n0,nan\n1e-7,1\n") + " --out " + out,
+                   "nan.csv:2");
+  expect_bad_input("pick " + write("inf.csv", "time_s,a\n0,1\n1e-7,inf\n") + " --out " + out,
+                   "inf.csv:3");
+  expect_bad_input(
+      "pick " + write("nonu.csv", "time_s,a\n0,1\n1e-7,1\n2e-7,1\n5e-7,1\n") + " --out " + out,
+      "nonu.csv:5: non-uniform sampling");
+  expect_bad_input("pick " + write("dup.csv", "time_s,a,a\n0,1,1\n1e-7,1,1\n") + " --out " + out,
+                   "duplicate trace id");
+  expect_bad_input("pick " + (dir_ / "missing.csv").string() + " --out " + out, "cannot open");
+  expect_bad_input("pick " + data("traces/example/traces.csv") + " --method magic --out " + out,
+                   "magic");
+  EXPECT_FALSE(fs::exists(out)) << "no output on bad input";
+}
+
+TEST_F(Cli, UnknownOptionIsBadInput) {
+  const Result r = run("dispersion --colour red");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err.rfind("hvi: error: ", 0), 0u) << r.err;
+}
+
+}  // namespace
