@@ -1,0 +1,269 @@
+// FE far field: plate waves (S0 speed), energy and momentum balance, symmetry
+// planes against the full model, absorbing edges, gauges and the SPH hole.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "core/material.hpp"
+#include "sim/fe/solver.hpp"
+
+namespace {
+
+using hvi::sim::Scene;
+using hvi::sim::fe::Face;
+using hvi::sim::fe::Options;
+using hvi::sim::fe::Solver;
+
+Scene plate(double size_y, double size_z, double thickness, double h) {
+  Scene s;
+  s.target.material = hvi::load_material("al2024");
+  s.target.size_y_m = size_y;
+  s.target.size_z_m = size_z;
+  s.target.thickness_m = thickness;
+  s.resolution.fe_size_m = h;
+  s.physics.near_field = hvi::sim::NearField::none;
+  s.physics.far_field = hvi::sim::FarField::fe;
+  s.physics.symmetry_y = false;
+  s.physics.symmetry_z = false;
+  s.time.end_s = 1e-4;
+  return s;
+}
+
+// Position (along z) of the largest u_z on the top face line j = 0, z > zmin,
+// refined by a parabola through the peak and its neighbours.
+double peak_z(const Solver& s, double zmin) {
+  const auto& g = s.grid();
+  int best = -1;
+  double bv = 0.0;
+  for (int k = 1; k < g.nz; ++k) {
+    const double z = g.z0 + k * g.hz;
+    if (z < zmin) continue;
+    const double v = s.displacement(g.node(0, 0, k))[2];
+    if (v > bv) bv = v, best = k;
+  }
+  const double ym = s.displacement(g.node(0, 0, best - 1))[2];
+  const double yp = s.displacement(g.node(0, 0, best + 1))[2];
+  const double off = 0.5 * (ym - yp) / (ym - 2.0 * bv + yp);
+  return g.z0 + (best + off) * g.hz;
+}
+
+// A long (sigma = 15 t) through-thickness-uniform in-plane pulse in a
+// plane-strain strip: both halves travel at the S0 plate speed sqrt(E/(rho(1-nu^2))).
+TEST(FeSolver, InPlanePulseTravelsAtThePlateSpeed) {
+  const double t = 2e-3;
+  Scene sc = plate(1e-3, 0.6, t, 1e-3);
+  Options o;
+  o.strip_y = true;
+  Solver s(sc, o);
+  const auto& m = sc.target.material;
+  const double nu = m.poisson_ratio(), sigma = 15.0 * t, A = 1e-6;
+  s.set_initial_state(
+      [&](double x, double, double z) {
+        const double gz = A * std::exp(-0.5 * z * z / (sigma * sigma));
+        const double ezz = -z / (sigma * sigma) * gz;
+        return std::array<double, 3>{-nu / (1.0 - nu) * ezz * x, 0.0, gz};
+      },
+      {});
+  const double dt = s.stable_dt();
+  double t1 = 0, z1 = 0;
+  while (s.time() < 40e-6) {
+    s.advance(dt);
+    if (t1 == 0.0 && s.time() >= 12e-6) t1 = s.time(), z1 = peak_z(s, 0.02);
+  }
+  const double z2 = peak_z(s, 0.02), speed = (z2 - z1) / (s.time() - t1);
+  std::printf("S0 pulse speed %.1f m/s (plate speed %.1f m/s)\n", speed, m.plate_speed_m_s());
+  EXPECT_NEAR(speed, m.plate_speed_m_s(), 0.03 * m.plate_speed_m_s());
+  EXPECT_NEAR(speed, m.plate_speed_m_s(), 0.005 * m.plate_speed_m_s());  // measured: 0.1 %
+}
+
+// Hann force pulse on a free plate: mechanical energy equals the work done
+// (no damping), and the momentum equals the discrete impulse to round-off.
+TEST(FeSolver, ConservesEnergyAndMomentum) {
+  Scene sc = plate(40e-3, 40e-3, 2e-3, 1e-3);
+  sc.force.enabled = true;
+  sc.force.amplitude_n = 10.0;
+  sc.force.duration_s = 2e-6;
+  sc.impact.y_m = 1.3e-3;
+  sc.impact.z_m = -2.7e-3;
+  Solver s(sc);
+  EXPECT_EQ(s.effects(), (std::vector<std::string>{"fe", "force_pulse"}));
+  const double dt = s.stable_dt();
+  auto F = [&](double tt) {
+    if (tt <= 0 || tt >= 2e-6) return 0.0;
+    const double v = std::sin(std::numbers::pi * tt / 2e-6);
+    return 10.0 * v * v;
+  };
+  double impulse = 0.0, worst = 0.0;
+  while (s.time() < 8e-6) {
+    const double t0 = s.time();
+    s.advance(dt);
+    impulse += 0.5 * dt * (F(t0) + F(s.time()));
+    const auto e = s.energy();
+    if (s.time() > 2e-6)
+      worst = std::max(worst, std::abs(e.total_j - e.external_work_j) / e.external_work_j);
+  }
+  double px = 0, py = 0, pz = 0;
+  const auto& g = s.grid();
+  for (std::size_t n = 0; n < g.node_count(); ++n) {
+    const auto v = s.velocity(n);
+    px += s.mass(n) * v[0];
+    py += s.mass(n) * v[1];
+    pz += s.mass(n) * v[2];
+  }
+  std::printf("energy balance error %.2e, momentum %.6e vs impulse %.6e N s\n", worst, px, impulse);
+  EXPECT_LT(worst, 0.005);
+  EXPECT_LT(s.energy_error(), 0.005);
+  EXPECT_NEAR(px, impulse, 1e-12 * impulse);
+  EXPECT_LT(std::abs(py) + std::abs(pz), 1e-12 * impulse);
+}
+
+// A half (quarter) model with symmetry planes gives the full model's strains
+// at a gauge and at its mirror images.
+TEST(FeSolver, SymmetryPlanesEqualTheMirroredFullModel) {
+  Scene full = plate(30e-3, 30e-3, 2e-3, 1e-3);
+  full.force.enabled = true;
+  full.force.amplitude_n = 5.0;
+  full.force.duration_s = 1.5e-6;
+  Scene half = full, quarter = full;
+  half.physics.symmetry_y = true;
+  quarter.physics.symmetry_y = quarter.physics.symmetry_z = true;
+  Solver sf(full), sh(half), sq(quarter);
+  EXPECT_EQ(sh.grid().ny, 15);
+  EXPECT_EQ(sq.grid().nz, 15);
+  const double dt = std::min({sf.stable_dt(), sh.stable_dt(), sq.stable_dt()});
+  const double gy = 4.3e-3, gz = 7.6e-3;
+  double worst = 0.0, scale = 0.0;
+  for (int step = 0; step < 120; ++step) {
+    sf.advance(dt);
+    sh.advance(dt);
+    sq.advance(dt);
+    for (Face f : {Face::top, Face::bottom})
+      for (double sy : {1.0, -1.0})
+        for (double sz : {1.0, -1.0}) {
+          const auto a = sf.surface_strain(sy * gy, sz * gz, f);
+          for (const Solver* s : {&sh, &sq}) {
+            const auto b = s->surface_strain(sy * gy, sz * gz, f);
+            worst = std::max({worst, std::abs(a.eps_yy - b.eps_yy), std::abs(a.eps_zz - b.eps_zz),
+                              std::abs(a.eps_yz - b.eps_yz)});
+          }
+          scale = std::max({scale, std::abs(a.eps_yy), std::abs(a.eps_zz), std::abs(a.eps_yz)});
+        }
+  }
+  ASSERT_GT(scale, 0.0);
+  EXPECT_LT(worst, 1e-9 * scale);
+  // And the full model is itself mirror symmetric: eps_yz flips sign across y = 0.
+  const auto p = sf.surface_strain(gy, gz, Face::top), m = sf.surface_strain(-gy, gz, Face::top);
+  EXPECT_NEAR(p.eps_yz, -m.eps_yz, 1e-9 * scale);
+  EXPECT_NEAR(p.eps_yy, m.eps_yy, 1e-9 * scale);
+}
+
+// The absorbing layer: an S0 pulse runs into the far edge of a strip; the
+// reflection seen at a gauge is much smaller with the layer on.
+double reflected_peak(bool absorbing) {
+  Scene sc = plate(1e-3, 0.3, 2e-3, 1e-3);
+  sc.physics.absorbing_edges = absorbing;
+  Options o;
+  o.strip_y = true;
+  o.absorbing_width_m = 0.06;
+  Solver s(sc, o);
+  const double sigma = 5e-3, z0 = -0.05, A = 1e-6;
+  const double c = sc.target.material.plate_speed_m_s();
+  // A right-going wave: v = -c du/dz.
+  s.set_initial_state(
+      [&](double, double, double z) {
+        return std::array<double, 3>{0.0, 0.0,
+                                     A * std::exp(-0.5 * (z - z0) * (z - z0) / (sigma * sigma))};
+      },
+      [&](double, double, double z) {
+        const double gz = A * std::exp(-0.5 * (z - z0) * (z - z0) / (sigma * sigma));
+        return std::array<double, 3>{0.0, 0.0, c * (z - z0) / (sigma * sigma) * gz};
+      });
+  const auto gauge = s.locate_gauge(0.5e-3, 0.03, Face::top);
+  // Direct pulse passes z = 0.03 at ~14 us; the edge reflection returns at ~ 40 us.
+  double peak = 0.0;
+  const double dt = s.stable_dt();
+  while (s.time() < 70e-6) {
+    s.advance(dt);
+    if (s.time() > 25e-6) peak = std::max(peak, std::abs(s.strain(gauge).eps_zz));
+  }
+  return peak;
+}
+
+TEST(FeSolver, AbsorbingEdgesSuppressTheEdgeReflection) {
+  const double bare = reflected_peak(false), damped = reflected_peak(true);
+  std::printf("edge reflection peak strain: free edge %.3e, absorbing %.3e (factor %.0f)\n", bare,
+              damped, bare / damped);
+  EXPECT_GT(bare, 0.0);
+  EXPECT_LT(damped, bare / 20.0);
+}
+
+TEST(FeSolver, StrainGaugesAndEq15) {
+  // A uniform strain field is read back exactly on both faces, and Eq. 15 projects it.
+  Scene sc = plate(10e-3, 12e-3, 2e-3, 1e-3);
+  Solver s(sc);
+  const double eyy = 1e-4, ezz = -2e-4, eyz = 3e-5;
+  s.set_initial_state(
+      [&](double, double y, double z) {
+        return std::array<double, 3>{0.0, eyy * y + eyz * z, ezz * z + eyz * y};
+      },
+      {});
+  for (Face f : {Face::top, Face::bottom}) {
+    const auto e = s.surface_strain(1.234e-3, -3.21e-3, f);
+    EXPECT_NEAR(e.eps_yy, eyy, 1e-12);
+    EXPECT_NEAR(e.eps_zz, ezz, 1e-12);
+    EXPECT_NEAR(e.eps_yz, eyz, 1e-12);
+  }
+  hvi::sim::fe::SurfaceStrain e{eyy, ezz, eyz};
+  const double th = std::atan2(3.0, 4.0);  // from the z axis
+  EXPECT_NEAR(hvi::sim::fe::along_path(e, 3.0, 4.0, 0.0, 0.0),
+              ezz * std::cos(th) * std::cos(th) + eyy * std::sin(th) * std::sin(th) +
+                  2 * eyz * std::sin(th) * std::cos(th),
+              1e-15);
+  EXPECT_NEAR(hvi::sim::fe::along_path(e, 0.0, 5.0, 0.0, 0.0), ezz, 1e-15);
+  EXPECT_NEAR(hvi::sim::fe::along_path(e, 5.0, 0.0, 0.0, 0.0), eyy, 1e-15);
+  EXPECT_THROW(s.surface_strain(20e-3, 0.0, Face::top), hvi::InputError);
+}
+
+TEST(FeSolver, CutsTheSphRegionOutAndListsTheTieNodes) {
+  Scene sc = plate(20e-3, 30e-3, 2e-3, 1e-3);
+  sc.physics.near_field = hvi::sim::NearField::sph;
+  sc.physics.symmetry_y = true;
+  sc.resolution.sph_region_y_m = 8e-3;  // half model: 4 mm of it
+  sc.resolution.sph_region_z_m = 6e-3;
+  Solver s(sc);
+  const auto& g = s.grid();
+  EXPECT_EQ(g.hole_j0, 0);
+  EXPECT_EQ(g.hole_j1, 4);
+  EXPECT_EQ(g.hole_k0, 12);
+  EXPECT_EQ(g.hole_k1, 18);
+  EXPECT_EQ(s.elements(), static_cast<std::size_t>(4 * (10 * 30 - 4 * 6)));
+  // Boundary node columns: the face k = 12 and k = 18 (j = 0..4) and j = 4 (k = 12..18).
+  EXPECT_EQ(s.tie_nodes().size(), static_cast<std::size_t>(5 * (5 + 5 + 7 - 2)));
+  for (std::size_t n : s.tie_nodes()) EXPECT_GT(s.mass(n), 0.0);
+  EXPECT_EQ(s.mass(g.node(2, 1, 14)), 0.0);  // inside the hole
+  EXPECT_THROW(s.surface_strain(1e-3, 0.0, Face::top), hvi::InputError);
+  // Runs stably with the hole.
+  s.set_initial_state({}, [&](double, double y, double z) {
+    return std::array<double, 3>{1e-3 * std::exp(-((y - 8e-3) * (y - 8e-3) + z * z) / 1e-5), 0, 0};
+  });
+  const double e0 = s.energy().total_j;
+  for (int i = 0; i < 300; ++i) s.advance(s.stable_dt());
+  EXPECT_NEAR(s.energy().total_j, e0, 0.005 * e0);
+}
+
+TEST(FeSolver, StableStepAndThicknessLayers) {
+  Scene sc = plate(10e-3, 10e-3, 2e-3, 1.5e-3);
+  Solver s(sc);
+  EXPECT_EQ(s.grid().nx, 4);  // at least 4 through the thickness: bricks, not cubes
+  EXPECT_NEAR(s.grid().hx, 0.5e-3, 1e-15);
+  EXPECT_NEAR(s.grid().hy, 10e-3 / 7, 1e-15);
+  // The exact brick limit sits below Eq. 14's min(h)/cL, above h/(cL sqrt 3).
+  const double cl = sc.target.material.longitudinal_speed_m_s();
+  EXPECT_LT(s.stable_dt(), s.eq14_dt());
+  EXPECT_GT(s.stable_dt() / 0.9, 0.5e-3 / (cl * std::sqrt(3.0)));
+}
+
+}  // namespace
