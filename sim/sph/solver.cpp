@@ -278,11 +278,17 @@ class Solver::Impl {
   std::vector<std::uint32_t> order, ti;
   std::vector<std::uint64_t> cell_key;
   std::vector<std::uint32_t> cell_start;
+  // Dense grid (the usual case): first slot of every cell of the bounding box,
+  // so that a row of cells is one O(1) range. Sparse (a debris cloud spread far
+  // beyond the particle count): binary search in cell_key.
+  bool dense = false;
+  std::vector<std::uint32_t> grid_first;
   double bx = 0.0, by = 0.0, bz = 0.0, cs = 0.0;
   std::uint64_t ncx = 1, ncy = 1, ncz = 1;
   std::vector<double> sx, sy, sz;  // sorted positions
   std::vector<PairData> sd;        // sorted pair data
   std::vector<std::uint8_t> sghost;
+  std::vector<std::uint32_t> cursor;
   std::vector<std::vector<double>> acc;  // per thread, kAccStride per slot
 
   // FE tie.
@@ -307,8 +313,8 @@ class Solver::Impl {
   void pack();
   template <bool Str, bool AS, bool XS>
   void pair_pass();
-  template <bool Str, bool AS, bool XS, bool IGhost>
-  void pair_cell(std::size_t c, double* acc_t);
+  template <bool Str, bool AS, bool XS>
+  void pair_cell(std::size_t c, double* acc_t, std::vector<std::uint32_t>& nb);
   template <bool Str>
   void reduce();
   void half_kick(double half, bool with_s);
@@ -524,8 +530,11 @@ Solver::Impl::Impl(const Scene& sc, const SolverOptions& options)
     cv[static_cast<std::size_t>(k)] =
         mats[k]->specific_heat_j_kg_k > 0 ? mats[k]->specific_heat_j_kg_k : 1.0;
   }
-  threads = opt.threads > 0 ? opt.threads : omp_get_max_threads();
   build_particles();
+  // Below ~8k particles a step is shorter than the cost of waking threads.
+  threads = opt.threads > 0
+                ? opt.threads
+                : std::clamp(static_cast<int>(P.size() / 8000), 1, omp_get_max_threads());
   const std::size_t n = P.size();
   y_hard.assign(n, 0.0);
   std::visit(
@@ -614,8 +623,28 @@ void Solver::Impl::build_cells() {
     keys[s] = key_of(std::min(cx, ncx - 1), std::min(cy, ncy - 1), std::min(cz, ncz - 1));
     order[s] = static_cast<std::uint32_t>(s);
   }
-  const int bits = static_cast<int>(std::bit_width(ncx * ncy * ncz));
-  radix_sort(keys, order, bits, tk, ti);
+  const std::uint64_t ncell = ncx * ncy * ncz;
+  dense = ncell <= 8 * static_cast<std::uint64_t>(ns) + 65536;
+  if (dense) {
+    // Counting sort, O(N + cells); stable, so the order is deterministic.
+    grid_first.assign(ncell + 1, 0);
+    for (std::size_t s2 = 0; s2 < ns; ++s2) ++grid_first[keys[s2] + 1];
+    for (std::uint64_t c = 0; c < ncell; ++c) grid_first[c + 1] += grid_first[c];
+    tk.resize(ns);
+    ti.resize(ns);
+    std::vector<std::uint32_t>& pos = cursor;
+    pos.assign(grid_first.begin(), grid_first.end() - 1);
+    for (std::size_t s2 = 0; s2 < ns; ++s2) {
+      const std::uint32_t d = pos[keys[s2]]++;
+      tk[d] = keys[s2];
+      ti[d] = order[s2];
+    }
+    keys.swap(tk);
+    order.swap(ti);
+  } else {
+    const int bits = static_cast<int>(std::bit_width(ncell));
+    radix_sort(keys, order, bits, tk, ti);
+  }
   cell_key.clear();
   cell_start.clear();
   for (std::size_t k = 0; k < ns; ++k)
@@ -645,6 +674,7 @@ std::pair<std::size_t, std::size_t> Solver::Impl::row(std::size_t from_cell, std
   const auto ka = key_of(static_cast<std::uint64_t>(cx0), static_cast<std::uint64_t>(cy),
                          static_cast<std::uint64_t>(cz));
   const auto kb = ka + static_cast<std::uint64_t>(cx1 - cx0);
+  if (dense) return {grid_first[ka], grid_first[kb + 1]};
   const auto b = std::lower_bound(cell_key.begin() + static_cast<std::ptrdiff_t>(from_cell),
                                   cell_key.end(), ka);
   const auto e = std::upper_bound(b, cell_key.end(), kb);
@@ -686,8 +716,8 @@ void Solver::Impl::pack() {
 
 // ---- pair pass -------------------------------------------------------------
 
-template <bool Str, bool AS, bool XS, bool IGhost>
-void Solver::Impl::pair_cell(std::size_t c, double* A) {
+template <bool Str, bool AS, bool XS>
+void Solver::Impl::pair_cell(std::size_t c, double* A, std::vector<std::uint32_t>& nb) {
   const auto key = cell_key[c];
   const auto cx = static_cast<std::int64_t>(key % ncx);
   const auto cy = static_cast<std::int64_t>((key / ncx) % ncy);
@@ -695,9 +725,12 @@ void Solver::Impl::pair_cell(std::size_t c, double* A) {
   const std::int64_t NX = static_cast<std::int64_t>(ncx), NY = static_cast<std::int64_t>(ncy),
                      NZ = static_cast<std::int64_t>(ncz);
   const std::int64_t x0 = std::max<std::int64_t>(cx - 2, 0), x1 = std::min(cx + 2, NX - 1);
+  // Half stencil: the rest of this row, then the rows above (dy > 0, dz = 0)
+  // and the two planes dz = 1, 2 -- every pair of cells once.
   std::pair<std::size_t, std::size_t> rows[13];
   int nr = 0;
-  rows[nr++] = row(c, cx, x1, cy, cz);  // own row, from this cell on
+  std::size_t span = 0;
+  rows[nr++] = row(c, cx, x1, cy, cz);
   for (std::int64_t dz = 0; dz <= 2; ++dz)
     for (std::int64_t dy = dz == 0 ? 1 : -2; dy <= 2; ++dy) {
       const std::int64_t yy = cy + dy, zz = cz + dz;
@@ -705,6 +738,8 @@ void Solver::Impl::pair_cell(std::size_t c, double* A) {
       auto r = row(c, x0, x1, yy, zz);
       if (r.first < r.second) rows[nr++] = r;
     }
+  for (int r = 0; r < nr; ++r) span += rows[r].second - rows[r].first;
+  if (nb.size() < span + 8) nb.resize(2 * span + 64);
 
   const models::CubicSpline3D kern{h};
   const double h2 = h * h, s2 = 4.0 * h2, kn = kern.norm(), ih = 1.0 / h;
@@ -715,97 +750,108 @@ void Solver::Impl::pair_cell(std::size_t c, double* A) {
   const double* __restrict Zp = sz.data();
   const PairData* __restrict D = sd.data();
   const std::uint8_t* G = sghost.data();
+  std::uint32_t* __restrict list = nb.data();
 
   for (std::size_t i = cell_start[c]; i < cell_start[c + 1]; ++i) {
-    if constexpr (IGhost) {
-      if (!G[i]) continue;
-    } else {
-      if (G[i]) continue;
-    }
     const double xi = X[i], yi = Yp[i], zi = Zp[i];
+    const bool gi = G[i] != 0;
+    // Candidates within the support, branch-free compaction (a ghost pairs
+    // only with real particles).
+    std::size_t cnt = 0;
+    for (int r = 0; r < nr; ++r) {
+      const std::size_t jb = r == 0 ? i + 1 : rows[r].first, je = rows[r].second;
+      if (gi) {
+        for (std::size_t j = jb; j < je; ++j) {
+          const double dxx = xi - X[j], dyy = yi - Yp[j], dzz = zi - Zp[j];
+          list[cnt] = static_cast<std::uint32_t>(j);
+          cnt += (dxx * dxx + dyy * dyy + dzz * dzz < s2) & (G[j] == 0);
+        }
+      } else {
+        for (std::size_t j = jb; j < je; ++j) {
+          const double dxx = xi - X[j], dyy = yi - Yp[j], dzz = zi - Zp[j];
+          list[cnt] = static_cast<std::uint32_t>(j);
+          cnt += dxx * dxx + dyy * dyy + dzz * dzz < s2;
+        }
+      }
+    }
+    if (cnt == 0) continue;
     const PairData& di = D[i];
     double a_rho = 0, a_x = 0, a_y = 0, a_z = 0, a_e = 0, a_mu = 0, a_v2 = 0;
     double l[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
     double xs[3] = {0, 0, 0};
-    for (int r = 0; r < nr; ++r) {
-      const std::size_t jb = r == 0 ? i + 1 : rows[r].first, je = rows[r].second;
-      for (std::size_t j = jb; j < je; ++j) {
-        const double dxx = xi - X[j], dyy = yi - Yp[j], dzz = zi - Zp[j];
-        const double r2 = dxx * dxx + dyy * dyy + dzz * dzz;
-        if (r2 >= s2) continue;
-        if constexpr (IGhost) {
-          if (G[j]) continue;
+    for (std::size_t n = 0; n < cnt; ++n) {
+      const std::size_t j = list[n];
+      const double dxx = xi - X[j], dyy = yi - Yp[j], dzz = zi - Zp[j];
+      const double r2 = dxx * dxx + dyy * dyy + dzz * dzz;
+      const PairData& dj = D[j];
+      const double rr = std::sqrt(r2);
+      const double q = rr * ih;
+      double f;  // (1/r) dW/dr
+      double w = 0.0;
+      if (q < 1.0) {
+        f = gq1 * (-2.0 + 1.5 * q);
+        if constexpr (AS || XS) w = kn * (2.0 / 3.0 - q * q + 0.5 * q * q * q);
+      } else {
+        const double tq = 2.0 - q;
+        f = gq2 * tq * tq / rr;
+        if constexpr (AS || XS) w = kn * tq * tq * tq / 6.0;
+      }
+      const double gx = f * dxx, gy = f * dyy, gz = f * dzz;
+      const double vx = di.vx - dj.vx, vy = di.vy - dj.vy, vz = di.vz - dj.vz;
+      const double vr = vx * dxx + vy * dyy + vz * dzz;
+      double* Aj = A + j * kAccStride;
+      double pi_ij = 0.0;
+      if (vr < 0.0) {
+        const double mu = h * vr / (r2 + eta2);
+        pi_ij = (-alpha * 0.5 * (di.c + dj.c) * mu + beta * mu * mu) * 2.0 / (di.rho + dj.rho);
+        a_mu = std::max(a_mu, -mu);
+        Aj[kAccMu] = std::max(Aj[kAccMu], -mu);
+      }
+      const double v2 = vx * vx + vy * vy + vz * vz;
+      a_v2 = std::max(a_v2, v2);
+      Aj[kAccV2] = std::max(Aj[kAccV2], v2);
+      double tx, ty, tz;
+      if constexpr (Str) {
+        double T[6];
+        for (int k = 0; k < 6; ++k) T[k] = di.a[k] + dj.a[k];
+        if constexpr (AS) {
+          const double fr = w * inv_w_dx, f4 = (fr * fr) * (fr * fr);
+          for (int k = 0; k < 6; ++k) T[k] += f4 * (di.r[k] + dj.r[k]);
         }
-        const PairData& dj = D[j];
-        const double rr = std::sqrt(r2);
-        const double q = rr * ih;
-        double f;  // (1/r) dW/dr
-        double w = 0.0;
-        if (q < 1.0) {
-          f = gq1 * (-2.0 + 1.5 * q);
-          if constexpr (AS || XS) w = kn * (2.0 / 3.0 - q * q + 0.5 * q * q * q);
-        } else {
-          const double tq = 2.0 - q;
-          f = gq2 * tq * tq / rr;
-          if constexpr (AS || XS) w = kn * tq * tq * tq / 6.0;
+        T[XX] -= pi_ij, T[YY] -= pi_ij, T[ZZ] -= pi_ij;
+        tx = T[XX] * gx + T[XY] * gy + T[XZ] * gz;
+        ty = T[XY] * gx + T[YY] * gy + T[YZ] * gz;
+        tz = T[XZ] * gx + T[YZ] * gy + T[ZZ] * gz;
+      } else {
+        double T = di.a[0] + dj.a[0] - pi_ij;
+        if constexpr (AS) {
+          const double fr = w * inv_w_dx, f4 = (fr * fr) * (fr * fr);
+          T += f4 * (di.r[0] + dj.r[0]);
         }
-        const double gx = f * dxx, gy = f * dyy, gz = f * dzz;
-        const double vx = di.vx - dj.vx, vy = di.vy - dj.vy, vz = di.vz - dj.vz;
-        const double vr = vx * dxx + vy * dyy + vz * dzz;
-        double pi_ij = 0.0;
-        if (vr < 0.0) {
-          const double mu = h * vr / (r2 + eta2);
-          pi_ij = (-alpha * 0.5 * (di.c + dj.c) * mu + beta * mu * mu) * 2.0 / (di.rho + dj.rho);
-          a_mu = std::max(a_mu, -mu);
-          A[j * kAccStride + kAccMu] = std::max(A[j * kAccStride + kAccMu], -mu);
-        }
-        const double v2 = vx * vx + vy * vy + vz * vz;
-        a_v2 = std::max(a_v2, v2);
-        A[j * kAccStride + kAccV2] = std::max(A[j * kAccStride + kAccV2], v2);
-        double tx, ty, tz;
-        if constexpr (Str) {
-          double T[6];
-          for (int k = 0; k < 6; ++k) T[k] = di.a[k] + dj.a[k];
-          if constexpr (AS) {
-            const double fr = w * inv_w_dx, f4 = (fr * fr) * (fr * fr);
-            for (int k = 0; k < 6; ++k) T[k] += f4 * (di.r[k] + dj.r[k]);
+        tx = T * gx, ty = T * gy, tz = T * gz;
+      }
+      const double we = -0.5 * (vx * tx + vy * ty + vz * tz);
+      const double vg = vx * gx + vy * gy + vz * gz;
+      a_rho += dj.m * vg;
+      Aj[kAccRho] += di.m * vg;
+      a_x += dj.m * tx, a_y += dj.m * ty, a_z += dj.m * tz;
+      Aj[kAccAx] -= di.m * tx, Aj[kAccAy] -= di.m * ty, Aj[kAccAz] -= di.m * tz;
+      a_e += dj.m * we;
+      Aj[kAccE] += di.m * we;
+      if constexpr (Str) {
+        const double v[3] = {vx, vy, vz}, g[3] = {gx, gy, gz};
+        for (int p = 0; p < 3; ++p)
+          for (int q2 = 0; q2 < 3; ++q2) {
+            const double vg2 = v[p] * g[q2];
+            l[3 * p + q2] -= dj.vol * vg2;
+            Aj[kAccL + 3 * p + q2] -= di.vol * vg2;
           }
-          T[XX] -= pi_ij, T[YY] -= pi_ij, T[ZZ] -= pi_ij;
-          tx = T[XX] * gx + T[XY] * gy + T[XZ] * gz;
-          ty = T[XY] * gx + T[YY] * gy + T[YZ] * gz;
-          tz = T[XZ] * gx + T[YZ] * gy + T[ZZ] * gz;
-        } else {
-          double T = di.a[0] + dj.a[0] - pi_ij;
-          if constexpr (AS) {
-            const double fr = w * inv_w_dx, f4 = (fr * fr) * (fr * fr);
-            T += f4 * (di.r[0] + dj.r[0]);
-          }
-          tx = T * gx, ty = T * gy, tz = T * gz;
-        }
-        const double we = -0.5 * (vx * tx + vy * ty + vz * tz);
-        const double vg = vx * gx + vy * gy + vz * gz;
-        double* Aj = A + j * kAccStride;
-        a_rho += dj.m * vg;
-        Aj[kAccRho] += di.m * vg;
-        a_x += dj.m * tx, a_y += dj.m * ty, a_z += dj.m * tz;
-        Aj[kAccAx] -= di.m * tx, Aj[kAccAy] -= di.m * ty, Aj[kAccAz] -= di.m * tz;
-        a_e += dj.m * we;
-        Aj[kAccE] += di.m * we;
-        if constexpr (Str) {
-          const double v[3] = {vx, vy, vz}, g[3] = {gx, gy, gz};
-          for (int p = 0; p < 3; ++p)
-            for (int q2 = 0; q2 < 3; ++q2) {
-              const double vg2 = v[p] * g[q2];
-              l[3 * p + q2] -= dj.vol * vg2;
-              Aj[kAccL + 3 * p + q2] -= di.vol * vg2;
-            }
-        }
-        if constexpr (XS) {
-          const double kw = w * 2.0 / (di.rho + dj.rho);
-          xs[0] -= dj.m * kw * vx, xs[1] -= dj.m * kw * vy, xs[2] -= dj.m * kw * vz;
-          Aj[kAccXs] += di.m * kw * vx, Aj[kAccXs + 1] += di.m * kw * vy,
-              Aj[kAccXs + 2] += di.m * kw * vz;
-        }
+      }
+      if constexpr (XS) {
+        const double kw = w * 2.0 / (di.rho + dj.rho);
+        xs[0] -= dj.m * kw * vx, xs[1] -= dj.m * kw * vy, xs[2] -= dj.m * kw * vz;
+        Aj[kAccXs] += di.m * kw * vx, Aj[kAccXs + 1] += di.m * kw * vy,
+            Aj[kAccXs + 2] += di.m * kw * vz;
       }
     }
     double* Ai = A + i * kAccStride;
@@ -824,18 +870,15 @@ void Solver::Impl::pair_cell(std::size_t c, double* A) {
 template <bool Str, bool AS, bool XS>
 void Solver::Impl::pair_pass() {
   const std::size_t ns = nslots(), nc = cell_key.size();
-  const bool ghosts = !g_src.empty();
 #pragma omp parallel num_threads(threads)
   {
     const auto th = static_cast<std::size_t>(omp_get_thread_num());
     auto& buf = acc[th];
     buf.assign(ns * kAccStride, 0.0);
     double* A = buf.data();
+    std::vector<std::uint32_t> nb(1024);
 #pragma omp for schedule(static, 16)
-    for (std::size_t c = 0; c < nc; ++c) {
-      pair_cell<Str, AS, XS, false>(c, A);
-      if (ghosts) pair_cell<Str, AS, XS, true>(c, A);
-    }
+    for (std::size_t c = 0; c < nc; ++c) pair_cell<Str, AS, XS>(c, A, nb);
   }
   reduce<Str>();
 }

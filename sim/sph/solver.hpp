@@ -67,7 +67,8 @@ struct Particles {
 struct SolverOptions {
   // Surface-to-surface gap between projectile and plate, in spacings.
   double gap_spacings = 1.0;
-  // OpenMP threads for this solver (0: omp_get_max_threads()).
+  // OpenMP threads for this solver (0: one per 8000 particles, at most
+  // omp_get_max_threads(); small problems run faster on one thread).
   int threads = 0;
 };
 
