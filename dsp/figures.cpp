@@ -40,8 +40,8 @@ void save_spectrum_png(const std::filesystem::path& path, const std::string& tit
   plot::Figure fig({f_lo_hz / 1e3, f_max_hz / 1e3}, {0.0, 1.08 * y_max},
                    {.title = title,
                     .x_label = "frequency (kHz)",
-                    .x_scale = plot::Scale::log,
-                    .y_label = normalise ? "normalised amplitude" : "amplitude (strain)"});
+                    .y_label = normalise ? "normalised amplitude" : "amplitude (strain)",
+                    .x_scale = plot::Scale::log});
   std::vector<std::pair<std::string, cv::Scalar>> legend;
   for (std::size_t i = 0; i < series.size(); ++i) {
     const Spectrum& sp = *series[i].spectrum;
