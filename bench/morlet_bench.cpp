@@ -149,6 +149,17 @@ void BM_MorletAccuracy(benchmark::State& st) {
     worst = std::max(worst, std::abs(fr - fi) / fi);
   }
   st.counters["ridge_err"] = worst;
+  if (o.band_limited) {
+    auto oref = o;
+    oref.band_limited = false;
+    const auto ref = hvi::dsp::scalogram(x, kDt, oref);
+    double err = 0.0, top = 0.0;
+    for (std::size_t i = 0; i < ref.magnitude.size(); ++i) {
+      top = std::max(top, ref.magnitude[i]);
+      err = std::max(err, std::abs(ref.magnitude[i] - s.magnitude[i]));
+    }
+    st.counters["vs_ref"] = err / top;
+  }
   // Frequency-grid effect alone: a steady 333.3 kHz tone, ridge by argmax
   // (grid quantisation) and by log-parabolic interpolation.
   for (std::size_t j = 0; j < n; ++j)
@@ -166,16 +177,6 @@ void BM_MorletAccuracy(benchmark::State& st) {
         st_tone.f_hz[ip] *
         std::exp(0.5 * (a - c) / den * std::log(st_tone.f_hz[ip + 1] / st_tone.f_hz[ip]));
     st.counters["tone_interp_err"] = std::abs(fr - 333.3e3) / 333.3e3;
-  }
-  if (o.band_limited) {
-    o.band_limited = false;
-    const auto ref = hvi::dsp::scalogram(x, kDt, o);
-    double err = 0.0, top = 0.0;
-    for (std::size_t i = 0; i < ref.magnitude.size(); ++i) {
-      top = std::max(top, ref.magnitude[i]);
-      err = std::max(err, std::abs(ref.magnitude[i] - s.magnitude[i]));
-    }
-    st.counters["vs_ref"] = err / top;
   }
 }
 BENCHMARK(BM_MorletAccuracy)
