@@ -24,7 +24,14 @@ ChannelAnalysis analyze_samples(const std::string& id, std::span<const double> x
     out.peak_abs = std::max(out.peak_abs, std::abs(v));
   }
   out.rms = x.empty() ? 0.0 : std::sqrt(sum2 / static_cast<double>(x.size()));
-  out.spectrum = spectrum(x, dt_s, options.spectrum);
+  SpectrumOptions spectrum_options = options.spectrum;
+  if (spectrum_options.zero_pad_to == 0 && options.spectrum_oversampling > 1) {
+    // Interpolated bins make peaks of short records readable; energies are unchanged.
+    std::size_t n = 1;
+    while (n < x.size() * options.spectrum_oversampling) n <<= 1;
+    spectrum_options.zero_pad_to = n;
+  }
+  out.spectrum = spectrum(x, dt_s, spectrum_options);
   if (out.peak_abs > 0.0) {
     out.peak_frequency_hz = peak_frequency_hz(out.spectrum, options.spectrum_f_min_hz);
     out.energy_fraction_below_1mhz = energy_fraction_below(out.spectrum, 1e6);

@@ -28,7 +28,8 @@ namespace hvi::dsp {
 struct AnalysisOptions {
   PickOptions pick{.method = PickMethod::aic, .screen_s0 = true};
   SpectrumOptions spectrum{.window = Window::rectangular};  // energy fractions stay Parseval-exact
-  double spectrum_f_min_hz = 1e3;  // ignore DC leakage when finding the peak
+  std::size_t spectrum_oversampling = 4;  // zero-pad to >= this many times the record length
+  double spectrum_f_min_hz = 1e3;         // ignore DC leakage when finding the peak
   double scalogram_f_min_hz = 10e3;
   double scalogram_f_max_hz = 2e6;  // clipped to 0.45 of the sampling rate
   std::size_t scalogram_n_freq = 200;
