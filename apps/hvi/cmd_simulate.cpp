@@ -1,15 +1,71 @@
-// hvi simulate: not yet implemented.
+// hvi simulate SCENE.toml [--set key=value ...] --out DIR: runs a scene deck
+// (sim/simulate.hpp) and writes summary.json, gauges.h5, traces.csv,
+// sensors.csv and field snapshots into DIR. ^C stops the run cleanly: what was
+// computed is written, summary.json says "interrupted": true, exit code 130.
+#include <memory>
+#include <string>
+#include <vector>
+
 #include <fmt/core.h>
 
 #include "apps/hvi/commands.hpp"
+#include "sim/scene.hpp"
+#include "sim/simulate.hpp"
 
 namespace hvi::app {
 
+namespace {
+
+struct SimulateArgs {
+  std::string scene;
+  std::vector<std::string> overrides;
+  std::string out;
+  int threads = 0;
+  bool quiet = false;
+};
+
+}  // namespace
+
 Runner add_simulate(CLI::App& app) {
-  app.add_subcommand("simulate", "(not yet implemented)");
-  return [] {
-    fmt::print(stderr, "hvi: error: 'simulate' is not implemented yet\n");
-    return 1;
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate", "Simulate an impact scene (SPH near field, FE far field) and record its gauges");
+  cmd->add_option("scene", args->scene, "scene deck (TOML), e.g. data/scenes/default.toml")
+      ->required();
+  cmd->add_option("--set", args->overrides,
+                  "override a scene key by its dotted name, e.g. projectile.velocity_m_s=2500 "
+                  "(repeatable)");
+  cmd->add_option("--out", args->out, "output directory")->required();
+  cmd->add_option("--threads", args->threads, "OpenMP threads (0: all)")->capture_default_str();
+  cmd->add_flag("--quiet", args->quiet, "no progress line");
+
+  return [args] {
+    const sim::Scene scene = sim::load_scene(args->scene, args->overrides);
+    sim::InterruptGuard interrupt;
+    sim::SimulateOptions options;
+    options.out_dir = args->out;
+    options.progress = !args->quiet;
+    options.threads = args->threads;
+    options.stop = interrupt.flag();
+    const sim::SimulationSummary s = sim::simulate(scene, options);
+    std::string effects;
+    for (const auto& e : s.effects) effects += (effects.empty() ? "" : ",") + e;
+    fmt::print("{}: {} steps, {} particles, {} elements, {:.1f} s wall, energy error {:.2e} [{}]\n",
+               scene.name, s.steps, s.particles, s.elements, s.wall_s, s.energy_error, effects);
+    if (s.hole_diameter_m)
+      fmt::print("hole diameter {:.2f} mm (Maiden: {:.2f} mm)\n", *s.hole_diameter_m * 1e3,
+                 s.maiden_hole_diameter_m.value_or(0.0) * 1e3);
+    for (const auto& g : s.gauges)
+      if (!g.covered)
+        fmt::print("gauge {} at ({:g}, {:g}) m is not covered by the simulated region\n", g.id,
+                   g.y_m, g.z_m);
+    fmt::print("wrote {}/summary.json\n", args->out);
+    if (s.interrupted) {
+      fmt::print(stderr, "hvi: interrupted at t = {:.4g} s; partial results written to {}\n",
+                 s.end_time_s, args->out);
+      return 130;
+    }
+    return 0;
   };
 }
 

@@ -1,0 +1,751 @@
+#include "sim/simulate.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "core/io.hpp"
+#include "core/progress.hpp"
+#include "sim/fe/solver.hpp"
+#include "sim/hugoniot.hpp"
+#include "sim/output/gauges_h5.hpp"
+#include "sim/output/snapshots.hpp"
+#include "sim/sph/solver.hpp"
+
+namespace hvi::sim {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// ---------------------------------------------------------------------------
+// Symmetry: the modelled part keeps y >= impact.y (z >= impact.z).
+
+struct Mapped {
+  double y = 0.0, z = 0.0;
+  bool flip_y = false, flip_z = false;
+};
+
+Mapped map_to_model(const Scene& s, double y, double z) {
+  Mapped m{y, z, false, false};
+  if (s.physics.symmetry_y && y < s.impact.y_m) {
+    m.y = 2.0 * s.impact.y_m - y;
+    m.flip_y = true;
+  }
+  if (s.physics.symmetry_z && z < s.impact.z_m) {
+    m.z = 2.0 * s.impact.z_m - z;
+    m.flip_z = true;
+  }
+  return m;
+}
+
+// Eq. 15 along the direction from the impact point to (y, z), th from z.
+double along_path(double eyy, double ezz, double eyz, double dy, double dz) {
+  const double r = std::hypot(dy, dz);
+  if (r <= 0.0) return ezz;
+  const double sn = dy / r, cs = dz / r;
+  return ezz * cs * cs + eyy * sn * sn + 2.0 * eyz * sn * cs;
+}
+
+// ---------------------------------------------------------------------------
+// What runs.
+
+struct Model {
+  const Scene& scene;
+  std::unique_ptr<sph::Solver> sph;
+  std::unique_ptr<fe::Solver> fe;
+
+  Model(const Scene& s, const SimulateOptions& o) : scene(s) {
+    if (s.physics.near_field == NearField::sph) {
+      sph::SolverOptions so;
+      so.threads = o.threads;
+      sph = std::make_unique<sph::Solver>(s, so);
+    }
+    if (s.physics.far_field == FarField::fe) {
+      fe::Options fo;
+      fo.threads = o.threads;
+      fe = std::make_unique<fe::Solver>(s, fo);
+    }
+    if (sph && fe)
+      throw std::runtime_error(
+          "the SPH-FE tie (sim/tie) is not available in this build: run the scene with "
+          "physics.far_field = \"none\" (SPH only) or without a projectile (FE only)");
+  }
+
+  double time() const { return sph ? sph->time() : fe->time(); }
+  double stable_dt() const {
+    double dt = std::numeric_limits<double>::infinity();
+    if (sph) dt = std::min(dt, sph->stable_dt());
+    if (fe) dt = std::min(dt, fe->stable_dt());
+    return dt;
+  }
+  void advance(double dt) {
+    if (sph) sph->advance(dt);
+    if (fe) fe->advance(dt);
+  }
+  std::size_t steps() const { return sph ? sph->steps() : fe->steps(); }
+  double total_energy() const {
+    double e = 0.0;
+    if (sph) e += sph->energy().total_j();
+    if (fe) {
+      const auto en = fe->energy();
+      e += en.total_j + en.dissipated_j - en.external_work_j;
+    }
+    return e;
+  }
+  double energy_scale() const {
+    double e = 0.0;
+    if (sph) {
+      const auto en = sph->energy();
+      e += en.kinetic_j + en.internal_j;
+    }
+    if (fe) {
+      const auto en = fe->energy();
+      e += std::max(en.total_j, std::abs(en.external_work_j));
+    }
+    return e;
+  }
+};
+
+// ---------------------------------------------------------------------------
+// Gauges: each sample is one flat row of doubles.
+
+constexpr std::size_t kProbeWidth = 11;  // p, rho, vx, vy, vz, s[6]
+constexpr std::size_t kSensorWidth = 8;  // top: yy zz yz path, bottom: yy zz yz path
+
+enum class Source { none, sph, fe };
+const char* source_name(Source s) {
+  switch (s) {
+    case Source::sph:
+      return "sph";
+    case Source::fe:
+      return "fe";
+    case Source::none:
+      break;
+  }
+  return "none";
+}
+
+struct FeCell {
+  int i = 0, j = 0, k = 0;
+  double xi = 0.0, eta = 0.0, zeta = 0.0;  // local coordinates in [0, 1]
+};
+
+struct ProbeSlot {
+  ProbeSpec spec;
+  Mapped at;
+  Source source = Source::none;
+  FeCell cell;
+};
+
+struct SensorSlot {
+  SensorSpec spec;
+  Mapped at;
+  Source source = Source::none;
+  fe::GaugeHandle top, bottom;
+};
+
+bool inside_sph_region(const Scene& s, double y, double z, double margin) {
+  const auto& r = s.resolution;
+  return std::abs(y - s.impact.y_m) <= 0.5 * r.sph_region_y_m - margin &&
+         std::abs(z - s.impact.z_m) <= 0.5 * r.sph_region_z_m - margin;
+}
+
+std::optional<FeCell> fe_cell(const fe::Solver& fe, double x, double y, double z) {
+  const auto& g = fe.grid();
+  auto locate = [](double v, double v0, double h, int n, int& idx, double& local) {
+    const double u = (v - v0) / h;
+    if (u < -1e-9 || u > n + 1e-9) return false;
+    idx = std::clamp(static_cast<int>(std::floor(u)), 0, n - 1);
+    local = std::clamp(u - idx, 0.0, 1.0);
+    return true;
+  };
+  FeCell c;
+  if (!locate(x, g.x0, g.hx, g.nx, c.i, c.xi) || !locate(y, g.y0, g.hy, g.ny, c.j, c.eta) ||
+      !locate(z, g.z0, g.hz, g.nz, c.k, c.zeta))
+    return std::nullopt;
+  if (g.in_hole(c.j, c.k)) return std::nullopt;
+  return c;
+}
+
+class Gauges {
+ public:
+  Gauges(const Scene& s, const Model& m) : scene_(s) {
+    const double h = m.sph ? m.sph->smoothing_length() : 0.0;
+    for (const auto& p : s.probes) {
+      ProbeSlot slot{p, map_to_model(s, p.y_m, p.z_m), Source::none, {}};
+      if (m.sph && inside_sph_region(s, slot.at.y, slot.at.z, 0.0) &&
+          m.sph->sample(p.x_m, slot.at.y, slot.at.z).valid) {
+        slot.source = Source::sph;
+      } else if (m.fe) {
+        if (auto c = fe_cell(*m.fe, p.x_m, slot.at.y, slot.at.z)) {
+          slot.source = Source::fe;
+          slot.cell = *c;
+        }
+      }
+      probes_.push_back(slot);
+    }
+    for (const auto& q : s.sensors) {
+      SensorSlot slot{q, map_to_model(s, q.y_m, q.z_m), Source::none, {}, {}};
+      if (m.sph && inside_sph_region(s, slot.at.y, slot.at.z, h) &&
+          m.sph->sample(top_x(m), slot.at.y, slot.at.z).valid &&
+          m.sph->sample(bottom_x(m), slot.at.y, slot.at.z).valid) {
+        slot.source = Source::sph;
+      } else if (m.fe) {
+        try {
+          slot.top = m.fe->locate_gauge(q.y_m, q.z_m, fe::Face::top);
+          slot.bottom = m.fe->locate_gauge(q.y_m, q.z_m, fe::Face::bottom);
+          slot.source = Source::fe;
+        } catch (const InputError&) {
+          slot.source = Source::none;
+        }
+      }
+      sensors_.push_back(slot);
+    }
+  }
+
+  std::size_t width() const {
+    return probes_.size() * kProbeWidth + sensors_.size() * kSensorWidth;
+  }
+  const std::vector<ProbeSlot>& probes() const { return probes_; }
+  const std::vector<SensorSlot>& sensors() const { return sensors_; }
+
+  void sample(const Model& m, double* out) const {
+    for (const auto& p : probes_) {
+      switch (p.source) {
+        case Source::sph:
+          sample_sph_probe(*m.sph, p, out);
+          break;
+        case Source::fe:
+          sample_fe_probe(*m.fe, p, out);
+          break;
+        case Source::none:
+          std::fill(out, out + kProbeWidth, 0.0);
+          break;
+      }
+      out += kProbeWidth;
+    }
+    for (const auto& q : sensors_) {
+      std::array<double, 3> top{}, bottom{};
+      if (q.source == Source::sph) {
+        top = sph_strain(*m.sph, top_x(m), q);
+        bottom = sph_strain(*m.sph, bottom_x(m), q);
+      } else if (q.source == Source::fe) {
+        const auto a = m.fe->strain(q.top), b = m.fe->strain(q.bottom);
+        top = {a.eps_yy, a.eps_zz, a.eps_yz};
+        bottom = {b.eps_yy, b.eps_zz, b.eps_yz};
+      }
+      const double dy = q.spec.y_m - scene_.impact.y_m, dz = q.spec.z_m - scene_.impact.z_m;
+      for (const auto* f : {&top, &bottom}) {
+        out[0] = (*f)[0];
+        out[1] = (*f)[1];
+        out[2] = (*f)[2];
+        out[3] = along_path((*f)[0], (*f)[1], (*f)[2], dy, dz);
+        out += 4;
+      }
+    }
+  }
+
+ private:
+  static double top_x(const Model& m) { return m.sph->front_face_x() + 0.5 * m.sph->spacing(); }
+  static double bottom_x(const Model& m) { return m.sph->back_face_x() - 0.5 * m.sph->spacing(); }
+
+  // Strain tensor at the mirror image, mapped back to the gauge's side.
+  static std::array<double, 3> sph_strain(const sph::Solver& sph, double x, const SensorSlot& q) {
+    const auto s = sph.sample(x, q.at.y, q.at.z);
+    if (!s.valid) return {0.0, 0.0, 0.0};
+    const auto& g = s.displacement_gradient;  // du_a/dx_b at [3a + b]
+    double eyz = 0.5 * (g[5] + g[7]);
+    if (q.at.flip_y != q.at.flip_z) eyz = -eyz;
+    return {g[4], g[8], eyz};
+  }
+
+  static void apply_mirror(const Mapped& at, double* out) {
+    // out: p, rho, vx, vy, vz, sxx, syy, szz, sxy, sxz, syz
+    if (at.flip_y) {
+      out[3] = -out[3];
+      out[8] = -out[8];
+      out[10] = -out[10];
+    }
+    if (at.flip_z) {
+      out[4] = -out[4];
+      out[9] = -out[9];
+      out[10] = -out[10];
+    }
+  }
+
+  void sample_sph_probe(const sph::Solver& sph, const ProbeSlot& p, double* out) const {
+    const auto s = sph.sample(p.spec.x_m, p.at.y, p.at.z);
+    if (!s.valid) {
+      // The material left the point (a hole, a spall gap): vacuum.
+      std::fill(out, out + kProbeWidth, 0.0);
+      return;
+    }
+    out[0] = s.p;
+    out[1] = s.rho;
+    out[2] = s.vx;
+    out[3] = s.vy;
+    out[4] = s.vz;
+    for (int c = 0; c < 6; ++c) out[5 + c] = s.stress[c];
+    apply_mirror(p.at, out);
+  }
+
+  void sample_fe_probe(const fe::Solver& fe, const ProbeSlot& p, double* out) const {
+    const auto& g = fe.grid();
+    const auto& c = p.cell;
+    const auto& mat = scene_.target.material;
+    const double mu = mat.shear_modulus_pa, lambda = mat.bulk_modulus_pa() - 2.0 * mu / 3.0;
+    double grad[3][3] = {};
+    double v[3] = {};
+    const double hs[3] = {g.hx, g.hy, g.hz};
+    const double loc[3] = {c.xi, c.eta, c.zeta};
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b)
+        for (int d = 0; d < 2; ++d) {
+          const int off[3] = {a, b, d};
+          double n[3], dn[3];
+          for (int ax = 0; ax < 3; ++ax) {
+            n[ax] = off[ax] ? loc[ax] : 1.0 - loc[ax];
+            dn[ax] = (off[ax] ? 1.0 : -1.0) / hs[ax];
+          }
+          const std::size_t node = g.node(c.i + a, c.j + b, c.k + d);
+          const auto u = fe.displacement(node);
+          const auto vel = fe.velocity(node);
+          const double w = n[0] * n[1] * n[2];
+          const double dw[3] = {dn[0] * n[1] * n[2], n[0] * dn[1] * n[2], n[0] * n[1] * dn[2]};
+          for (int r = 0; r < 3; ++r) {
+            v[r] += w * vel[r];
+            for (int q = 0; q < 3; ++q) grad[r][q] += u[r] * dw[q];
+          }
+        }
+    double eps[3][3];
+    for (int r = 0; r < 3; ++r)
+      for (int q = 0; q < 3; ++q) eps[r][q] = 0.5 * (grad[r][q] + grad[q][r]);
+    const double tr = eps[0][0] + eps[1][1] + eps[2][2];
+    auto sig = [&](int r, int q) { return 2.0 * mu * eps[r][q] + (r == q ? lambda * tr : 0.0); };
+    out[0] = -(sig(0, 0) + sig(1, 1) + sig(2, 2)) / 3.0;
+    out[1] = mat.density_kg_m3 / (1.0 + tr);
+    out[2] = v[0];
+    out[3] = v[1];
+    out[4] = v[2];
+    out[5] = sig(0, 0);
+    out[6] = sig(1, 1);
+    out[7] = sig(2, 2);
+    out[8] = sig(0, 1);
+    out[9] = sig(0, 2);
+    out[10] = sig(1, 2);
+    apply_mirror(p.at, out);
+  }
+
+  const Scene& scene_;
+  std::vector<ProbeSlot> probes_;
+  std::vector<SensorSlot> sensors_;
+};
+
+// ---------------------------------------------------------------------------
+
+HoleEstimate estimate_hole(const Scene& s, const sph::Solver& sph) {
+  const auto& p = sph.particles();
+  const double dx = sph.spacing(), c = 2.0 * dx;
+  const double front = sph.front_face_x() - dx, back = sph.back_face_x() + dx;
+  const auto& r = s.resolution;
+  const double y_lo = s.physics.symmetry_y ? s.impact.y_m : s.impact.y_m - 0.5 * r.sph_region_y_m;
+  const double z_lo = s.physics.symmetry_z ? s.impact.z_m : s.impact.z_m - 0.5 * r.sph_region_z_m;
+  const double y_hi = s.impact.y_m + 0.5 * r.sph_region_y_m;
+  const double z_hi = s.impact.z_m + 0.5 * r.sph_region_z_m;
+  const int ny = std::max(1, static_cast<int>(std::floor((y_hi - y_lo) / c)));
+  const int nz = std::max(1, static_cast<int>(std::floor((z_hi - z_lo) / c)));
+  std::vector<double> initial(static_cast<std::size_t>(ny) * nz, 0.0), now(initial.size(), 0.0);
+  auto cell = [&](double y, double z) -> long {
+    const int j = static_cast<int>(std::floor((y - y_lo) / c));
+    const int k = static_cast<int>(std::floor((z - z_lo) / c));
+    if (j < 0 || j >= ny || k < 0 || k >= nz) return -1;
+    return static_cast<long>(j) * nz + k;
+  };
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.material[i] != 1) continue;
+    if (auto k0 = cell(p.y0[i], p.z0[i]); k0 >= 0) initial[k0] += 1.0;
+    if (p.x[i] < front || p.x[i] > back) continue;
+    if (auto k1 = cell(p.y[i], p.z[i]); k1 >= 0) now[k1] += 1.0;
+  }
+  std::vector<double> missing(initial.size(), 0.0);
+  for (std::size_t i = 0; i < initial.size(); ++i)
+    missing[i] = initial[i] > 0 ? std::clamp(1.0 - now[i] / initial[i], 0.0, 1.0) : 0.0;
+  // Seed: the cell at (just inside) the impact point.
+  const double eps = 0.25 * c;
+  const long seed = cell(s.physics.symmetry_y ? y_lo + eps : s.impact.y_m,
+                         s.physics.symmetry_z ? z_lo + eps : s.impact.z_m);
+  HoleEstimate h;
+  if (seed < 0 || missing[seed] < 0.75) return h;
+  std::vector<char> in(initial.size(), 0);
+  std::vector<long> stack{seed};
+  in[seed] = 1;
+  while (!stack.empty()) {
+    const long q = stack.back();
+    stack.pop_back();
+    const int j = static_cast<int>(q / nz), k = static_cast<int>(q % nz);
+    const int nb[4][2] = {{j - 1, k}, {j + 1, k}, {j, k - 1}, {j, k + 1}};
+    for (const auto& n : nb) {
+      if (n[0] < 0 || n[0] >= ny || n[1] < 0 || n[1] >= nz) continue;
+      const long w = static_cast<long>(n[0]) * nz + n[1];
+      if (!in[w] && missing[w] >= 0.75) {
+        in[w] = 1;
+        stack.push_back(w);
+      }
+    }
+  }
+  // Area: the hole's cells plus the partly emptied ring around it.
+  std::vector<char> counted(in);
+  double area_cells = 0.0;
+  for (long q = 0; q < static_cast<long>(in.size()); ++q) {
+    if (!in[q]) continue;
+    area_cells += missing[q];
+    const int j = static_cast<int>(q / nz), k = static_cast<int>(q % nz);
+    for (int a = -1; a <= 1; ++a)
+      for (int b = -1; b <= 1; ++b) {
+        const int jj = j + a, kk = k + b;
+        if (jj < 0 || jj >= ny || kk < 0 || kk >= nz) continue;
+        const long w = static_cast<long>(jj) * nz + kk;
+        if (counted[w]) continue;
+        counted[w] = 1;
+        area_cells += missing[w];
+      }
+  }
+  const double mult = (s.physics.symmetry_y ? 2.0 : 1.0) * (s.physics.symmetry_z ? 2.0 : 1.0);
+  h.perforated = true;
+  h.area_m2 = area_cells * c * c * mult;
+  h.diameter_m = 2.0 * std::sqrt(h.area_m2 / kPi);
+  return h;
+}
+
+// Linear interpolation of rows a (time ta) and b (time tb) at t.
+void lerp_row(const std::vector<double>& a, const std::vector<double>& b, double ta, double tb,
+              double t, std::vector<double>& out) {
+  const double w = tb > ta ? std::clamp((t - ta) / (tb - ta), 0.0, 1.0) : 1.0;
+  out.resize(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) out[i] = (1.0 - w) * a[i] + w * b[i];
+}
+
+void fill_histories(const Scene& scene, const Gauges& gauges, const std::vector<double>& rows,
+                    std::size_t n, SimulationSummary& out) {
+  const std::size_t w = gauges.width();
+  std::size_t col = 0;
+  const double rho0 = scene.target.material.density_kg_m3;
+  for (const auto& p : gauges.probes()) {
+    ProbeHistory h;
+    h.id = p.spec.id;
+    h.x_m = p.spec.x_m;
+    h.y_m = p.spec.y_m;
+    h.z_m = p.spec.z_m;
+    h.source = source_name(p.source);
+    GaugeSummary g;
+    g.id = h.id;
+    g.kind = "probe";
+    g.x_m = h.x_m;
+    g.y_m = h.y_m;
+    g.z_m = h.z_m;
+    g.covered = p.source != Source::none;
+    g.source = h.source;
+    if (g.covered) {
+      for (std::size_t k = 0; k < n; ++k) {
+        const double* r = &rows[k * w + col];
+        h.pressure_pa.push_back(r[0]);
+        h.density_kg_m3.push_back(r[1]);
+        h.vx_m_s.push_back(r[2]);
+        h.vy_m_s.push_back(r[3]);
+        h.vz_m_s.push_back(r[4]);
+        h.stress_pa.push_back({r[5], r[6], r[7], r[8], r[9], r[10]});
+        g.peak_pressure_pa = std::max(g.peak_pressure_pa, r[0]);
+        if (r[1] > 0.0) g.peak_compression = std::max(g.peak_compression, r[1] / rho0 - 1.0);
+      }
+      if (g.peak_pressure_pa > 0.0)
+        for (std::size_t k = 0; k < n; ++k)
+          if (h.pressure_pa[k] >= 0.5 * g.peak_pressure_pa) {
+            // Interpolate the half-maximum crossing between samples.
+            if (k > 0) {
+              const double p0 = h.pressure_pa[k - 1], p1 = h.pressure_pa[k];
+              const double f = (0.5 * g.peak_pressure_pa - p0) / (p1 - p0);
+              g.arrival_s = out.time_s[k - 1] + f * (out.time_s[k] - out.time_s[k - 1]);
+            } else {
+              g.arrival_s = out.time_s[k];
+            }
+            break;
+          }
+    }
+    out.probes.push_back(std::move(h));
+    out.gauges.push_back(g);
+    col += kProbeWidth;
+  }
+  for (const auto& q : gauges.sensors()) {
+    SensorHistory h;
+    h.id = q.spec.id;
+    h.y_m = q.spec.y_m;
+    h.z_m = q.spec.z_m;
+    h.source = source_name(q.source);
+    GaugeSummary g;
+    g.id = h.id;
+    g.kind = "sensor";
+    g.y_m = h.y_m;
+    g.z_m = h.z_m;
+    g.x_m = -0.5 * scene.target.thickness_m;
+    g.covered = q.source != Source::none;
+    g.source = h.source;
+    if (g.covered) {
+      for (std::size_t k = 0; k < n; ++k) {
+        const double* r = &rows[k * w + col];
+        for (auto [face, off] : {std::pair{&h.top, 0}, std::pair{&h.bottom, 4}}) {
+          face->eps_yy.push_back(r[off]);
+          face->eps_zz.push_back(r[off + 1]);
+          face->eps_yz.push_back(r[off + 2]);
+          face->eps_path.push_back(r[off + 3]);
+          g.peak_strain = std::max(g.peak_strain, std::abs(r[off + 3]));
+        }
+      }
+      if (g.peak_strain > 0.0)
+        for (std::size_t k = 0; k < n; ++k)
+          if (std::max(std::abs(h.top.eps_path[k]), std::abs(h.bottom.eps_path[k])) >=
+              0.1 * g.peak_strain) {
+            g.arrival_s = out.time_s[k];
+            break;
+          }
+      out.traces.traces.push_back({h.id + ".top", h.top.eps_path});
+      out.traces.traces.push_back({h.id + ".bottom", h.bottom.eps_path});
+    }
+    out.sensors.push_back(std::move(h));
+    out.gauges.push_back(g);
+    col += kSensorWidth;
+  }
+}
+
+void write_outputs(const Scene& scene, const SimulationSummary& s,
+                   const std::filesystem::path& dir) {
+  output::write_gauges_h5(dir / "gauges.h5", s, scene.time.gauge_rate_hz);
+  std::vector<Sensor> covered;
+  for (const auto& q : s.sensors)
+    if (q.source != "none") covered.push_back({q.id, q.y_m, q.z_m});
+  io::write_sensors(dir / "sensors.csv", covered);
+  io::write_traces_csv(dir / "traces.csv", s.traces);
+  io::write_json(dir / "summary.json", s.to_json());
+}
+
+std::atomic<bool> g_interrupt{false};  // set by the signal handler only
+std::atomic<int> g_guards{0};
+void on_signal(int sig) {
+  if (g_interrupt.load()) std::signal(sig, SIG_DFL);  // a second ^C kills
+  g_interrupt.store(true);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+
+InterruptGuard::InterruptGuard() {
+  if (g_guards.fetch_add(1) == 0) {
+    g_interrupt.store(false);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+  }
+}
+InterruptGuard::~InterruptGuard() {
+  if (g_guards.fetch_sub(1) == 1) {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+  }
+}
+const std::atomic<bool>* InterruptGuard::flag() const {
+  return &g_interrupt;
+}
+bool InterruptGuard::requested() const {
+  return g_interrupt.load();
+}
+
+nlohmann::json SimulationSummary::to_json() const {
+  nlohmann::json j;
+  j["scene"] = scene;
+  j["effects"] = effects;
+  j["steps"] = steps;
+  j["wall_s"] = wall_s;
+  j["end_time_s"] = end_time_s;
+  j["energy_error"] = energy_error;
+  j["particles"] = particles;
+  j["elements"] = elements;
+  j["particle_steps_per_s"] = particle_steps_per_s;
+  j["element_steps_per_s"] = element_steps_per_s;
+  j["interrupted"] = interrupted;
+  if (!stop_reason.empty()) j["stop_reason"] = stop_reason;
+  if (particles > 0) {
+    j["perforated"] = perforated;
+    j["hole_diameter_m"] = hole_diameter_m ? nlohmann::json(*hole_diameter_m) : nlohmann::json();
+    if (maiden_hole_diameter_m) j["maiden_hole_diameter_m"] = *maiden_hole_diameter_m;
+    j["failed_fraction"] = failed_fraction;
+  }
+  auto gs = nlohmann::json::array();
+  for (const auto& g : gauges) {
+    nlohmann::json o;
+    o["id"] = g.id;
+    o["kind"] = g.kind;
+    o["x_m"] = g.x_m;
+    o["y_m"] = g.y_m;
+    o["z_m"] = g.z_m;
+    o["covered"] = g.covered;
+    o["source"] = g.source;
+    o["peak_pressure_pa"] = g.peak_pressure_pa;
+    o["peak_compression"] = g.peak_compression;
+    o["arrival_s"] = g.arrival_s ? nlohmann::json(*g.arrival_s) : nlohmann::json();
+    if (g.kind == "sensor") o["peak_strain"] = g.peak_strain;
+    gs.push_back(o);
+  }
+  j["gauges"] = gs;
+  return j;
+}
+
+SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  if (!options.out_dir.empty()) io::ensure_directory(options.out_dir);
+
+  Model model(scene, options);
+  Gauges gauges(scene, model);
+
+  SimulationSummary out;
+  out.scene = scene.name;
+  out.effects = effects(scene);
+  if (model.sph) out.particles = model.sph->size();
+  if (model.fe) out.elements = model.fe->elements();
+  if (model.sph && scene.projectile.shape == Shape::sphere)
+    out.maiden_hole_diameter_m = maiden_hole_diameter_m(
+        scene.projectile.diameter_m, scene.target.thickness_m, scene.projectile.velocity_m_s);
+
+  std::unique_ptr<output::SnapshotSeries> snapshots;
+  if (!options.out_dir.empty() && model.sph && scene.time.snapshot_interval_s > 0.0)
+    snapshots = std::make_unique<output::SnapshotSeries>(options.out_dir);
+  double next_snapshot = 0.0;
+
+  const double end = scene.time.end_s;
+  const double gauge_dt = 1.0 / scene.time.gauge_rate_hz;
+  const std::size_t n_samples = static_cast<std::size_t>(std::floor(end / gauge_dt + 1e-9)) + 1;
+  const std::size_t w = gauges.width();
+  std::vector<double> rows;
+  rows.reserve(n_samples * w);
+  std::vector<double> cur(w), prev(w), row;
+  std::size_t taken = 0;
+
+  const double e0 = model.total_energy();
+  const double e_scale0 = model.energy_scale();
+  double max_drift = 0.0;
+  auto drift = [&] {
+    const double scale = std::max(e_scale0, model.energy_scale());
+    return scale > 0.0 ? std::abs(model.total_energy() - e0) / scale : 0.0;
+  };
+
+  Progress progress(scene.name.empty() ? "simulate" : "simulate " + scene.name, options.progress);
+  double t = model.time();
+  gauges.sample(model, cur.data());
+  double cur_t = t;
+  // First sample at t = 0.
+  while (taken < n_samples && static_cast<double>(taken) * gauge_dt <= t + 1e-15) {
+    rows.insert(rows.end(), cur.begin(), cur.end());
+    out.time_s.push_back(static_cast<double>(taken) * gauge_dt);
+    ++taken;
+  }
+  if (snapshots) {
+    snapshots->write(model.sph->particles(), t);
+    next_snapshot = scene.time.snapshot_interval_s;
+  }
+
+  const auto loop0 = std::chrono::steady_clock::now();
+  std::size_t steps = 0;
+  std::optional<std::string> failure;
+  while (t < end * (1.0 - 1e-12)) {
+    if (options.stop && options.stop->load()) {
+      out.interrupted = true;
+      out.stop_reason = "interrupted";
+      break;
+    }
+    double dt = std::min(model.stable_dt(), end - t);
+    if (!(dt > 0.0) || !std::isfinite(dt)) {
+      failure = fmt::format("step {}: the stable time step is {} at t = {:.6g} s", steps, dt, t);
+      break;
+    }
+    const double t_next_gauge = static_cast<double>(taken) * gauge_dt;
+    const bool crosses = taken < n_samples && t_next_gauge <= t + dt;
+    if (crosses && cur_t != t) {
+      gauges.sample(model, cur.data());
+      cur_t = t;
+    }
+    try {
+      model.advance(dt);
+    } catch (const NumericalError& e) {
+      failure = e.what();
+      break;
+    }
+    ++steps;
+    const double t_new = model.time();
+    if (crosses) {
+      std::swap(prev, cur);
+      gauges.sample(model, cur.data());
+      cur_t = t_new;
+      while (taken < n_samples && static_cast<double>(taken) * gauge_dt <= t_new + 1e-15) {
+        const double tg = static_cast<double>(taken) * gauge_dt;
+        lerp_row(prev, cur, t, t_new, tg, row);
+        rows.insert(rows.end(), row.begin(), row.end());
+        out.time_s.push_back(tg);
+        ++taken;
+      }
+      max_drift = std::max(max_drift, drift());
+    }
+    t = t_new;
+    if (snapshots && t >= next_snapshot - 1e-15) {
+      snapshots->write(model.sph->particles(), t);
+      next_snapshot += scene.time.snapshot_interval_s;
+    }
+    progress.update(t / end,
+                    fmt::format("step {}  t {:.3g} us  dt {:.3g} ns", steps, t * 1e6, dt * 1e9));
+  }
+  progress.finish();
+  const double loop_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - loop0).count();
+
+  out.steps = steps;
+  out.end_time_s = t;
+  out.energy_error = std::max(max_drift, drift());
+  if (loop_s > 0.0) {
+    out.particle_steps_per_s = static_cast<double>(out.particles * steps) / loop_s;
+    out.element_steps_per_s = static_cast<double>(out.elements * steps) / loop_s;
+  }
+  if (failure) out.stop_reason = *failure;
+  fill_histories(scene, gauges, rows, taken, out);
+  out.traces.t0_s = 0.0;
+  out.traces.dt_s = gauge_dt;
+  if (model.sph) {
+    const auto& p = model.sph->particles();
+    std::size_t target = 0, failed = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.material[i] == 1) {
+        ++target;
+        if (p.damage[i] >= 1.0) ++failed;
+      }
+    out.failed_fraction = target ? static_cast<double>(failed) / static_cast<double>(target) : 0.0;
+    if (scene.projectile.shape == Shape::sphere && !scene.physics.lateral_periodic) {
+      const auto hole = estimate_hole(scene, *model.sph);
+      out.perforated = hole.perforated;
+      if (hole.perforated) out.hole_diameter_m = hole.diameter_m;
+    }
+  }
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (!options.out_dir.empty()) write_outputs(scene, out, options.out_dir);
+  if (failure) throw NumericalError(*failure);
+  return out;
+}
+
+}  // namespace hvi::sim
