@@ -1,0 +1,57 @@
+// One SPH step of the sphere-on-plate problem with the full model set (shock
+// EOS, Steinberg-Guinan with thermal softening, principal-stress failure,
+// artificial viscosity and stress): 3 mm Al 1100 at 4117 m/s on 2 mm Al 2024,
+// quarter model, 0.1 mm spacing, 9 x 9 mm SPH region: ~44k particles.
+// Arguments: threads, 10 h/dx. h = 1.2 dx gives 56 lattice neighbours within
+// 2h (DESIGN.md's 50-57), the default 1.3 gives 80. Items per second are
+// particle-steps per second.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "core/material.hpp"
+#include "sim/sph/solver.hpp"
+
+namespace {
+
+hvi::sim::Scene sphere_on_plate(double ratio) {
+  using namespace hvi::sim;
+  Scene sc;
+  sc.projectile.material = hvi::read_material_file(HVI_DATA_DIR "/materials/al1100.toml");
+  sc.target.material = hvi::read_material_file(HVI_DATA_DIR "/materials/al2024.toml");
+  sc.projectile.shape = Shape::sphere;
+  sc.projectile.diameter_m = 0.003;
+  sc.projectile.velocity_m_s = 4117.0;
+  sc.target.size_y_m = 0.3;
+  sc.target.size_z_m = 0.3;
+  sc.target.thickness_m = 0.002;
+  sc.resolution.sph_spacing_m = 0.0001;
+  sc.resolution.smoothing_ratio = ratio;
+  sc.resolution.sph_region_y_m = 0.009;
+  sc.resolution.sph_region_z_m = 0.009;
+  sc.physics.far_field = FarField::none;
+  sc.physics.symmetry_y = true;
+  sc.physics.symmetry_z = true;
+  return sc;
+}
+
+void BM_SphStep(benchmark::State& state) {
+  hvi::sim::sph::SolverOptions opt;
+  opt.threads = static_cast<int>(state.range(0));
+  hvi::sim::sph::Solver s(sphere_on_plate(0.1 * static_cast<double>(state.range(1))), opt);
+  // Into the impact, so that the shocked, deforming state is what is timed.
+  for (int k = 0; k < 40; ++k) s.advance(s.stable_dt());
+  for (auto _ : state) s.advance(s.stable_dt());
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) *
+                          static_cast<int64_t>(s.size()));
+  state.counters["particles"] = static_cast<double>(s.size());
+}
+BENCHMARK(BM_SphStep)
+    ->Args({1, 12})
+    ->Args({2, 12})
+    ->Args({1, 13})
+    ->Args({2, 13})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
