@@ -33,73 +33,541 @@ struct SparseForce {
 };
 
 // Force of a whole line of elements (i, j, k in [kb, ke)) into buf[24][nk]
-// (index (d * 8 + n) * nk + k - kb); the hot loop.
+// (index (d * 8 + n) * nk + k - kb); the hot loop, written out so that the
+// compiler vectorises along k (every access is unit stride).
 void line_forces(const detail::WalshBlocks& B, const double* const* u, const std::size_t* line,
                  std::size_t kb, std::size_t ke, double* __restrict buf) {
   const std::size_t nk = ke - kb;
-  const double* __restrict ux = u[0];
-  const double* __restrict uy = u[1];
-  const double* __restrict uz = u[2];
-  const double* __restrict pu[3] = {ux, uy, uz};
-  double bb[8][3][3];
-  for (int p = 0; p < 8; ++p)
-    for (int d = 0; d < 3; ++d)
-      for (int e = 0; e < 3; ++e)
-        bb[p][d][e] = B.b[static_cast<std::size_t>(p)][static_cast<std::size_t>(d)]
-                         [static_cast<std::size_t>(e)];
+  const double* __restrict s00 = u[0] + line[0] + kb;
+  const double* __restrict s01 = u[0] + line[1] + kb;
+  const double* __restrict s02 = u[0] + line[2] + kb;
+  const double* __restrict s03 = u[0] + line[3] + kb;
+  const double* __restrict s10 = u[1] + line[0] + kb;
+  const double* __restrict s11 = u[1] + line[1] + kb;
+  const double* __restrict s12 = u[1] + line[2] + kb;
+  const double* __restrict s13 = u[1] + line[3] + kb;
+  const double* __restrict s20 = u[2] + line[0] + kb;
+  const double* __restrict s21 = u[2] + line[1] + kb;
+  const double* __restrict s22 = u[2] + line[2] + kb;
+  const double* __restrict s23 = u[2] + line[3] + kb;
+  double* __restrict o00 = buf + 0 * nk;
+  double* __restrict o01 = buf + 1 * nk;
+  double* __restrict o02 = buf + 2 * nk;
+  double* __restrict o03 = buf + 3 * nk;
+  double* __restrict o04 = buf + 4 * nk;
+  double* __restrict o05 = buf + 5 * nk;
+  double* __restrict o06 = buf + 6 * nk;
+  double* __restrict o07 = buf + 7 * nk;
+  double* __restrict o10 = buf + 8 * nk;
+  double* __restrict o11 = buf + 9 * nk;
+  double* __restrict o12 = buf + 10 * nk;
+  double* __restrict o13 = buf + 11 * nk;
+  double* __restrict o14 = buf + 12 * nk;
+  double* __restrict o15 = buf + 13 * nk;
+  double* __restrict o16 = buf + 14 * nk;
+  double* __restrict o17 = buf + 15 * nk;
+  double* __restrict o20 = buf + 16 * nk;
+  double* __restrict o21 = buf + 17 * nk;
+  double* __restrict o22 = buf + 18 * nk;
+  double* __restrict o23 = buf + 19 * nk;
+  double* __restrict o24 = buf + 20 * nk;
+  double* __restrict o25 = buf + 21 * nk;
+  double* __restrict o26 = buf + 22 * nk;
+  double* __restrict o27 = buf + 23 * nk;
+  const double b000 = B.b[0][0][0];
+  const double b001 = B.b[0][0][1];
+  const double b002 = B.b[0][0][2];
+  const double b010 = B.b[0][1][0];
+  const double b011 = B.b[0][1][1];
+  const double b012 = B.b[0][1][2];
+  const double b020 = B.b[0][2][0];
+  const double b021 = B.b[0][2][1];
+  const double b022 = B.b[0][2][2];
+  const double b100 = B.b[1][0][0];
+  const double b101 = B.b[1][0][1];
+  const double b102 = B.b[1][0][2];
+  const double b110 = B.b[1][1][0];
+  const double b111 = B.b[1][1][1];
+  const double b112 = B.b[1][1][2];
+  const double b120 = B.b[1][2][0];
+  const double b121 = B.b[1][2][1];
+  const double b122 = B.b[1][2][2];
+  const double b200 = B.b[2][0][0];
+  const double b201 = B.b[2][0][1];
+  const double b202 = B.b[2][0][2];
+  const double b210 = B.b[2][1][0];
+  const double b211 = B.b[2][1][1];
+  const double b212 = B.b[2][1][2];
+  const double b220 = B.b[2][2][0];
+  const double b221 = B.b[2][2][1];
+  const double b222 = B.b[2][2][2];
+  const double b300 = B.b[3][0][0];
+  const double b301 = B.b[3][0][1];
+  const double b302 = B.b[3][0][2];
+  const double b310 = B.b[3][1][0];
+  const double b311 = B.b[3][1][1];
+  const double b312 = B.b[3][1][2];
+  const double b320 = B.b[3][2][0];
+  const double b321 = B.b[3][2][1];
+  const double b322 = B.b[3][2][2];
+  const double b400 = B.b[4][0][0];
+  const double b401 = B.b[4][0][1];
+  const double b402 = B.b[4][0][2];
+  const double b410 = B.b[4][1][0];
+  const double b411 = B.b[4][1][1];
+  const double b412 = B.b[4][1][2];
+  const double b420 = B.b[4][2][0];
+  const double b421 = B.b[4][2][1];
+  const double b422 = B.b[4][2][2];
+  const double b500 = B.b[5][0][0];
+  const double b501 = B.b[5][0][1];
+  const double b502 = B.b[5][0][2];
+  const double b510 = B.b[5][1][0];
+  const double b511 = B.b[5][1][1];
+  const double b512 = B.b[5][1][2];
+  const double b520 = B.b[5][2][0];
+  const double b521 = B.b[5][2][1];
+  const double b522 = B.b[5][2][2];
+  const double b600 = B.b[6][0][0];
+  const double b601 = B.b[6][0][1];
+  const double b602 = B.b[6][0][2];
+  const double b610 = B.b[6][1][0];
+  const double b611 = B.b[6][1][1];
+  const double b612 = B.b[6][1][2];
+  const double b620 = B.b[6][2][0];
+  const double b621 = B.b[6][2][1];
+  const double b622 = B.b[6][2][2];
+  const double b700 = B.b[7][0][0];
+  const double b701 = B.b[7][0][1];
+  const double b702 = B.b[7][0][2];
+  const double b710 = B.b[7][1][0];
+  const double b711 = B.b[7][1][1];
+  const double b712 = B.b[7][1][2];
+  const double b720 = B.b[7][2][0];
+  const double b721 = B.b[7][2][1];
+  const double b722 = B.b[7][2][2];
 #pragma omp simd
   for (std::size_t q = 0; q < nk; ++q) {
-    const std::size_t k = kb + q;
-    double x[3][8];
-    for (int d = 0; d < 3; ++d) {
-      const double* __restrict ud = pu[d];
-      for (int ab = 0; ab < 4; ++ab) {
-        x[d][2 * ab] = ud[line[ab] + k];
-        x[d][2 * ab + 1] = ud[line[ab] + k + 1];
-      }
-      // Forward butterflies along z, y, x: x[w] = sum_n W[n][w] u_n.
-      for (int n = 0; n < 8; n += 2) {
-        const double s = x[d][n] + x[d][n + 1], t = x[d][n + 1] - x[d][n];
-        x[d][n] = s;
-        x[d][n + 1] = t;
-      }
-      for (int n : {0, 1, 4, 5}) {
-        const double s = x[d][n] + x[d][n + 2], t = x[d][n + 2] - x[d][n];
-        x[d][n] = s;
-        x[d][n + 2] = t;
-      }
-      for (int n = 0; n < 4; ++n) {
-        const double s = x[d][n] + x[d][n + 4], t = x[d][n + 4] - x[d][n];
-        x[d][n] = s;
-        x[d][n + 4] = t;
-      }
+    double x0_0 = s00[q], x0_1 = s00[q + 1];
+    double x0_2 = s01[q], x0_3 = s01[q + 1];
+    double x0_4 = s02[q], x0_5 = s02[q + 1];
+    double x0_6 = s03[q], x0_7 = s03[q + 1];
+    {
+      const double s = x0_0 + x0_1, t = x0_1 - x0_0;
+      x0_0 = s;
+      x0_1 = t;
     }
-    double g[3][8];
-    for (int p = 0; p < 8; ++p) {
-      const double x0 = x[0][p ^ 4], x1 = x[1][p ^ 2], x2 = x[2][p ^ 1];
-      g[0][p ^ 4] = bb[p][0][0] * x0 + bb[p][0][1] * x1 + bb[p][0][2] * x2;
-      g[1][p ^ 2] = bb[p][1][0] * x0 + bb[p][1][1] * x1 + bb[p][1][2] * x2;
-      g[2][p ^ 1] = bb[p][2][0] * x0 + bb[p][2][1] * x1 + bb[p][2][2] * x2;
+    {
+      const double s = x0_2 + x0_3, t = x0_3 - x0_2;
+      x0_2 = s;
+      x0_3 = t;
     }
-    for (int d = 0; d < 3; ++d) {
-      // Inverse: f_n = sum_w W[n][w] g_w.
-      for (int n = 0; n < 4; ++n) {
-        const double s = g[d][n] - g[d][n + 4], t = g[d][n] + g[d][n + 4];
-        g[d][n] = s;
-        g[d][n + 4] = t;
-      }
-      for (int n : {0, 1, 4, 5}) {
-        const double s = g[d][n] - g[d][n + 2], t = g[d][n] + g[d][n + 2];
-        g[d][n] = s;
-        g[d][n + 2] = t;
-      }
-      for (int n = 0; n < 8; n += 2) {
-        const double s = g[d][n] - g[d][n + 1], t = g[d][n] + g[d][n + 1];
-        g[d][n] = s;
-        g[d][n + 1] = t;
-      }
-      for (int n = 0; n < 8; ++n) buf[static_cast<std::size_t>(d * 8 + n) * nk + q] = g[d][n];
+    {
+      const double s = x0_4 + x0_5, t = x0_5 - x0_4;
+      x0_4 = s;
+      x0_5 = t;
     }
+    {
+      const double s = x0_6 + x0_7, t = x0_7 - x0_6;
+      x0_6 = s;
+      x0_7 = t;
+    }
+    {
+      const double s = x0_0 + x0_2, t = x0_2 - x0_0;
+      x0_0 = s;
+      x0_2 = t;
+    }
+    {
+      const double s = x0_1 + x0_3, t = x0_3 - x0_1;
+      x0_1 = s;
+      x0_3 = t;
+    }
+    {
+      const double s = x0_4 + x0_6, t = x0_6 - x0_4;
+      x0_4 = s;
+      x0_6 = t;
+    }
+    {
+      const double s = x0_5 + x0_7, t = x0_7 - x0_5;
+      x0_5 = s;
+      x0_7 = t;
+    }
+    {
+      const double s = x0_0 + x0_4, t = x0_4 - x0_0;
+      x0_0 = s;
+      x0_4 = t;
+    }
+    {
+      const double s = x0_1 + x0_5, t = x0_5 - x0_1;
+      x0_1 = s;
+      x0_5 = t;
+    }
+    {
+      const double s = x0_2 + x0_6, t = x0_6 - x0_2;
+      x0_2 = s;
+      x0_6 = t;
+    }
+    {
+      const double s = x0_3 + x0_7, t = x0_7 - x0_3;
+      x0_3 = s;
+      x0_7 = t;
+    }
+    double x1_0 = s10[q], x1_1 = s10[q + 1];
+    double x1_2 = s11[q], x1_3 = s11[q + 1];
+    double x1_4 = s12[q], x1_5 = s12[q + 1];
+    double x1_6 = s13[q], x1_7 = s13[q + 1];
+    {
+      const double s = x1_0 + x1_1, t = x1_1 - x1_0;
+      x1_0 = s;
+      x1_1 = t;
+    }
+    {
+      const double s = x1_2 + x1_3, t = x1_3 - x1_2;
+      x1_2 = s;
+      x1_3 = t;
+    }
+    {
+      const double s = x1_4 + x1_5, t = x1_5 - x1_4;
+      x1_4 = s;
+      x1_5 = t;
+    }
+    {
+      const double s = x1_6 + x1_7, t = x1_7 - x1_6;
+      x1_6 = s;
+      x1_7 = t;
+    }
+    {
+      const double s = x1_0 + x1_2, t = x1_2 - x1_0;
+      x1_0 = s;
+      x1_2 = t;
+    }
+    {
+      const double s = x1_1 + x1_3, t = x1_3 - x1_1;
+      x1_1 = s;
+      x1_3 = t;
+    }
+    {
+      const double s = x1_4 + x1_6, t = x1_6 - x1_4;
+      x1_4 = s;
+      x1_6 = t;
+    }
+    {
+      const double s = x1_5 + x1_7, t = x1_7 - x1_5;
+      x1_5 = s;
+      x1_7 = t;
+    }
+    {
+      const double s = x1_0 + x1_4, t = x1_4 - x1_0;
+      x1_0 = s;
+      x1_4 = t;
+    }
+    {
+      const double s = x1_1 + x1_5, t = x1_5 - x1_1;
+      x1_1 = s;
+      x1_5 = t;
+    }
+    {
+      const double s = x1_2 + x1_6, t = x1_6 - x1_2;
+      x1_2 = s;
+      x1_6 = t;
+    }
+    {
+      const double s = x1_3 + x1_7, t = x1_7 - x1_3;
+      x1_3 = s;
+      x1_7 = t;
+    }
+    double x2_0 = s20[q], x2_1 = s20[q + 1];
+    double x2_2 = s21[q], x2_3 = s21[q + 1];
+    double x2_4 = s22[q], x2_5 = s22[q + 1];
+    double x2_6 = s23[q], x2_7 = s23[q + 1];
+    {
+      const double s = x2_0 + x2_1, t = x2_1 - x2_0;
+      x2_0 = s;
+      x2_1 = t;
+    }
+    {
+      const double s = x2_2 + x2_3, t = x2_3 - x2_2;
+      x2_2 = s;
+      x2_3 = t;
+    }
+    {
+      const double s = x2_4 + x2_5, t = x2_5 - x2_4;
+      x2_4 = s;
+      x2_5 = t;
+    }
+    {
+      const double s = x2_6 + x2_7, t = x2_7 - x2_6;
+      x2_6 = s;
+      x2_7 = t;
+    }
+    {
+      const double s = x2_0 + x2_2, t = x2_2 - x2_0;
+      x2_0 = s;
+      x2_2 = t;
+    }
+    {
+      const double s = x2_1 + x2_3, t = x2_3 - x2_1;
+      x2_1 = s;
+      x2_3 = t;
+    }
+    {
+      const double s = x2_4 + x2_6, t = x2_6 - x2_4;
+      x2_4 = s;
+      x2_6 = t;
+    }
+    {
+      const double s = x2_5 + x2_7, t = x2_7 - x2_5;
+      x2_5 = s;
+      x2_7 = t;
+    }
+    {
+      const double s = x2_0 + x2_4, t = x2_4 - x2_0;
+      x2_0 = s;
+      x2_4 = t;
+    }
+    {
+      const double s = x2_1 + x2_5, t = x2_5 - x2_1;
+      x2_1 = s;
+      x2_5 = t;
+    }
+    {
+      const double s = x2_2 + x2_6, t = x2_6 - x2_2;
+      x2_2 = s;
+      x2_6 = t;
+    }
+    {
+      const double s = x2_3 + x2_7, t = x2_7 - x2_3;
+      x2_3 = s;
+      x2_7 = t;
+    }
+    double g0_4 = b000 * x0_4 + b001 * x1_2 + b002 * x2_1;
+    double g1_2 = b010 * x0_4 + b011 * x1_2 + b012 * x2_1;
+    double g2_1 = b020 * x0_4 + b021 * x1_2 + b022 * x2_1;
+    double g0_5 = b100 * x0_5 + b101 * x1_3 + b102 * x2_0;
+    double g1_3 = b110 * x0_5 + b111 * x1_3 + b112 * x2_0;
+    double g2_0 = b120 * x0_5 + b121 * x1_3 + b122 * x2_0;
+    double g0_6 = b200 * x0_6 + b201 * x1_0 + b202 * x2_3;
+    double g1_0 = b210 * x0_6 + b211 * x1_0 + b212 * x2_3;
+    double g2_3 = b220 * x0_6 + b221 * x1_0 + b222 * x2_3;
+    double g0_7 = b300 * x0_7 + b301 * x1_1 + b302 * x2_2;
+    double g1_1 = b310 * x0_7 + b311 * x1_1 + b312 * x2_2;
+    double g2_2 = b320 * x0_7 + b321 * x1_1 + b322 * x2_2;
+    double g0_0 = b400 * x0_0 + b401 * x1_6 + b402 * x2_5;
+    double g1_6 = b410 * x0_0 + b411 * x1_6 + b412 * x2_5;
+    double g2_5 = b420 * x0_0 + b421 * x1_6 + b422 * x2_5;
+    double g0_1 = b500 * x0_1 + b501 * x1_7 + b502 * x2_4;
+    double g1_7 = b510 * x0_1 + b511 * x1_7 + b512 * x2_4;
+    double g2_4 = b520 * x0_1 + b521 * x1_7 + b522 * x2_4;
+    double g0_2 = b600 * x0_2 + b601 * x1_4 + b602 * x2_7;
+    double g1_4 = b610 * x0_2 + b611 * x1_4 + b612 * x2_7;
+    double g2_7 = b620 * x0_2 + b621 * x1_4 + b622 * x2_7;
+    double g0_3 = b700 * x0_3 + b701 * x1_5 + b702 * x2_6;
+    double g1_5 = b710 * x0_3 + b711 * x1_5 + b712 * x2_6;
+    double g2_6 = b720 * x0_3 + b721 * x1_5 + b722 * x2_6;
+    {
+      const double s = g0_0 - g0_4, t = g0_0 + g0_4;
+      g0_0 = s;
+      g0_4 = t;
+    }
+    {
+      const double s = g0_1 - g0_5, t = g0_1 + g0_5;
+      g0_1 = s;
+      g0_5 = t;
+    }
+    {
+      const double s = g0_2 - g0_6, t = g0_2 + g0_6;
+      g0_2 = s;
+      g0_6 = t;
+    }
+    {
+      const double s = g0_3 - g0_7, t = g0_3 + g0_7;
+      g0_3 = s;
+      g0_7 = t;
+    }
+    {
+      const double s = g0_0 - g0_2, t = g0_0 + g0_2;
+      g0_0 = s;
+      g0_2 = t;
+    }
+    {
+      const double s = g0_1 - g0_3, t = g0_1 + g0_3;
+      g0_1 = s;
+      g0_3 = t;
+    }
+    {
+      const double s = g0_4 - g0_6, t = g0_4 + g0_6;
+      g0_4 = s;
+      g0_6 = t;
+    }
+    {
+      const double s = g0_5 - g0_7, t = g0_5 + g0_7;
+      g0_5 = s;
+      g0_7 = t;
+    }
+    {
+      const double s = g0_0 - g0_1, t = g0_0 + g0_1;
+      g0_0 = s;
+      g0_1 = t;
+    }
+    {
+      const double s = g0_2 - g0_3, t = g0_2 + g0_3;
+      g0_2 = s;
+      g0_3 = t;
+    }
+    {
+      const double s = g0_4 - g0_5, t = g0_4 + g0_5;
+      g0_4 = s;
+      g0_5 = t;
+    }
+    {
+      const double s = g0_6 - g0_7, t = g0_6 + g0_7;
+      g0_6 = s;
+      g0_7 = t;
+    }
+    o00[q] = g0_0;
+    o01[q] = g0_1;
+    o02[q] = g0_2;
+    o03[q] = g0_3;
+    o04[q] = g0_4;
+    o05[q] = g0_5;
+    o06[q] = g0_6;
+    o07[q] = g0_7;
+    {
+      const double s = g1_0 - g1_4, t = g1_0 + g1_4;
+      g1_0 = s;
+      g1_4 = t;
+    }
+    {
+      const double s = g1_1 - g1_5, t = g1_1 + g1_5;
+      g1_1 = s;
+      g1_5 = t;
+    }
+    {
+      const double s = g1_2 - g1_6, t = g1_2 + g1_6;
+      g1_2 = s;
+      g1_6 = t;
+    }
+    {
+      const double s = g1_3 - g1_7, t = g1_3 + g1_7;
+      g1_3 = s;
+      g1_7 = t;
+    }
+    {
+      const double s = g1_0 - g1_2, t = g1_0 + g1_2;
+      g1_0 = s;
+      g1_2 = t;
+    }
+    {
+      const double s = g1_1 - g1_3, t = g1_1 + g1_3;
+      g1_1 = s;
+      g1_3 = t;
+    }
+    {
+      const double s = g1_4 - g1_6, t = g1_4 + g1_6;
+      g1_4 = s;
+      g1_6 = t;
+    }
+    {
+      const double s = g1_5 - g1_7, t = g1_5 + g1_7;
+      g1_5 = s;
+      g1_7 = t;
+    }
+    {
+      const double s = g1_0 - g1_1, t = g1_0 + g1_1;
+      g1_0 = s;
+      g1_1 = t;
+    }
+    {
+      const double s = g1_2 - g1_3, t = g1_2 + g1_3;
+      g1_2 = s;
+      g1_3 = t;
+    }
+    {
+      const double s = g1_4 - g1_5, t = g1_4 + g1_5;
+      g1_4 = s;
+      g1_5 = t;
+    }
+    {
+      const double s = g1_6 - g1_7, t = g1_6 + g1_7;
+      g1_6 = s;
+      g1_7 = t;
+    }
+    o10[q] = g1_0;
+    o11[q] = g1_1;
+    o12[q] = g1_2;
+    o13[q] = g1_3;
+    o14[q] = g1_4;
+    o15[q] = g1_5;
+    o16[q] = g1_6;
+    o17[q] = g1_7;
+    {
+      const double s = g2_0 - g2_4, t = g2_0 + g2_4;
+      g2_0 = s;
+      g2_4 = t;
+    }
+    {
+      const double s = g2_1 - g2_5, t = g2_1 + g2_5;
+      g2_1 = s;
+      g2_5 = t;
+    }
+    {
+      const double s = g2_2 - g2_6, t = g2_2 + g2_6;
+      g2_2 = s;
+      g2_6 = t;
+    }
+    {
+      const double s = g2_3 - g2_7, t = g2_3 + g2_7;
+      g2_3 = s;
+      g2_7 = t;
+    }
+    {
+      const double s = g2_0 - g2_2, t = g2_0 + g2_2;
+      g2_0 = s;
+      g2_2 = t;
+    }
+    {
+      const double s = g2_1 - g2_3, t = g2_1 + g2_3;
+      g2_1 = s;
+      g2_3 = t;
+    }
+    {
+      const double s = g2_4 - g2_6, t = g2_4 + g2_6;
+      g2_4 = s;
+      g2_6 = t;
+    }
+    {
+      const double s = g2_5 - g2_7, t = g2_5 + g2_7;
+      g2_5 = s;
+      g2_7 = t;
+    }
+    {
+      const double s = g2_0 - g2_1, t = g2_0 + g2_1;
+      g2_0 = s;
+      g2_1 = t;
+    }
+    {
+      const double s = g2_2 - g2_3, t = g2_2 + g2_3;
+      g2_2 = s;
+      g2_3 = t;
+    }
+    {
+      const double s = g2_4 - g2_5, t = g2_4 + g2_5;
+      g2_4 = s;
+      g2_5 = t;
+    }
+    {
+      const double s = g2_6 - g2_7, t = g2_6 + g2_7;
+      g2_6 = s;
+      g2_7 = t;
+    }
+    o20[q] = g2_0;
+    o21[q] = g2_1;
+    o22[q] = g2_2;
+    o23[q] = g2_3;
+    o24[q] = g2_4;
+    o25[q] = g2_5;
+    o26[q] = g2_6;
+    o27[q] = g2_7;
   }
 }
 
@@ -112,7 +580,7 @@ struct Solver::Impl {
   double dt_stable = 0, dt_eq14 = 0;
   detail::WalshBlocks blocks;
   std::size_t n_nodes = 0, active_elements = 0, massive_nodes = 0;
-  std::vector<double> u[3], v[3], a[3], im[3];
+  std::vector<double> u[3], v[3], a[3], im[3];  // a: nodal force K u (scratch)
   std::vector<double> mass;
   std::vector<double> damp;  // mass-proportional coefficient (1/s); empty when off
   std::vector<std::size_t> tie;
@@ -126,18 +594,19 @@ struct Solver::Impl {
   std::function<double(double)> history;
   std::vector<SparseForce> coupling;
   std::vector<std::ptrdiff_t> coupling_slot;  // node -> index in coupling, or -1
-  std::vector<SparseForce> ext_prev;          // external forces at the current time
   // State.
-  double t = 0, dt_last = 0;
+  double t = 0, dt_last = 0;  // dt_last: the previous step (0 before the first)
+  Energy last;                // energy at the start of the last step
   std::size_t nsteps = 0;
-  double work = 0, dissipated = 0, strain_energy = 0, initial_energy = 0;
+  double work = 0, dissipated = 0, initial_energy = 0;
   bool sym_y = false, sym_z = false, sym_ymax = false;
   double mirror_y = 0, mirror_z = 0;
   bool absorbing = false;
 
   void internal_forces();  // a[d] = K u (force, before conversion)
   std::vector<SparseForce> external_forces(double time) const;
-  void finish_accelerations(const std::vector<SparseForce>& ext);
+  template <bool Damped>
+  void update(double dt, const std::vector<SparseForce>& ext);
 };
 
 void Solver::Impl::internal_forces() {
@@ -193,20 +662,81 @@ std::vector<SparseForce> Solver::Impl::external_forces(double time) const {
   return out;
 }
 
-// a holds K u; turn it into accelerations (F_ext - K u) / m and record the strain energy.
-void Solver::Impl::finish_accelerations(const std::vector<SparseForce>& ext) {
-  double se = 0.0;
-  const std::size_t N = n_nodes;
-#pragma omp parallel for reduction(+ : se) schedule(static) num_threads(threads)
-  for (std::size_t n = 0; n < N; ++n) {
-    se += u[0][n] * a[0][n] + u[1][n] * a[1][n] + u[2][n] * a[2][n];
-    a[0][n] *= -im[0][n];
-    a[1][n] *= -im[1][n];
-    a[2][n] *= -im[2][n];
-  }
-  strain_energy = 0.5 * se;
+// Leapfrog (central difference) update of every node from the forces in a (= K u_n):
+//   v_{n+1/2} = ((1 - c h/2) v_{n-1/2} + h (F_n - K u_n) / m) / (1 + c h/2),
+//   h = (dt_{n-1/2} + dt_{n+1/2}) / 2,  u_{n+1} = u_n + dt v_{n+1/2}.
+// One pass; it also sums the energy at t_n (kinetic 1/2 m v_{n-1/2}.v_{n+1/2}).
+template <bool Damped>
+void Solver::Impl::update(double dt, const std::vector<SparseForce>& ext) {
+  const double h = 0.5 * (dt_last + dt);
+  const bool first = dt_last == 0.0;
+  // External forces enter as negative internal force.
   for (const auto& e : ext)
-    for (int d = 0; d < 3; ++d) a[d][e.node] += e.f[static_cast<std::size_t>(d)] * im[d][e.node];
+    for (int d = 0; d < 3; ++d) a[d][e.node] -= e.f[static_cast<std::size_t>(d)];
+  double se = 0.0, ke = 0.0, diss = 0.0, w_step = 0.0;
+  const std::size_t N = n_nodes;
+  double* __restrict ux = u[0].data();
+  double* __restrict uy = u[1].data();
+  double* __restrict uz = u[2].data();
+  double* __restrict vx = v[0].data();
+  double* __restrict vy = v[1].data();
+  double* __restrict vz = v[2].data();
+  const double* __restrict fx = a[0].data();
+  const double* __restrict fy = a[1].data();
+  const double* __restrict fz = a[2].data();
+  const double* __restrict ix = im[0].data();
+  const double* __restrict iy = im[1].data();
+  const double* __restrict iz = im[2].data();
+  const double* __restrict ms = mass.data();
+  const double* __restrict cd = Damped ? damp.data() : nullptr;
+#pragma omp parallel for simd reduction(+ : se, ke, diss) schedule(static) num_threads(threads)
+  for (std::size_t n = 0; n < N; ++n) {
+    se += ux[n] * fx[n] + uy[n] * fy[n] + uz[n] * fz[n];
+    const double ox = vx[n], oy = vy[n], oz = vz[n];
+    double nx, ny, nz;
+    if constexpr (Damped) {
+      const double c = cd[n], p = 1.0 - 0.5 * h * c, q = 1.0 / (1.0 + 0.5 * h * c);
+      nx = (p * ox - h * fx[n] * ix[n]) * q;
+      ny = (p * oy - h * fy[n] * iy[n]) * q;
+      nz = (p * oz - h * fz[n] * iz[n]) * q;
+      const double va = 0.5 * (ox + nx), vb = 0.5 * (oy + ny), vc = 0.5 * (oz + nz);
+      diss += h * c * ms[n] * (va * va + vb * vb + vc * vc);
+    } else {
+      nx = ox - h * fx[n] * ix[n];
+      ny = oy - h * fy[n] * iy[n];
+      nz = oz - h * fz[n] * iz[n];
+    }
+    ke += ms[n] * (first ? ox * ox + oy * oy + oz * oz : ox * nx + oy * ny + oz * nz);
+    vx[n] = nx;
+    vy[n] = ny;
+    vz[n] = nz;
+    ux[n] += dt * nx;
+    uy[n] += dt * ny;
+    uz[n] += dt * nz;
+  }
+  // Strain energy: 1/2 u.K u with the external part taken back out of a.
+  for (const auto& e : ext) {
+    const std::size_t n = e.node;
+    for (int d = 0; d < 3; ++d) {
+      const double f = e.f[static_cast<std::size_t>(d)];
+      se += (u[d][n] - dt * v[d][n]) * f;  // u_n
+      // Work over the step around t_n: F_n . (v_{n-1/2} + v_{n+1/2}) / 2 * h.
+      const double vnew = v[d][n];
+      const double vold = vnew + h * (a[d][n] * im[d][n]);  // undamped estimate is fine: sparse
+      w_step += f * 0.5 * (vold + vnew) * h;
+    }
+  }
+  last.kinetic_j = 0.5 * ke;
+  last.strain_j = 0.5 * se;
+  work += w_step;
+  dissipated += diss;
+  last.external_work_j = this->work;
+  last.dissipated_j = dissipated;
+  last.total_j = last.kinetic_j + last.strain_j;
+  if (!std::isfinite(ke) || !std::isfinite(se))
+    throw NumericalError(fmt::format(
+        "fe: non-finite nodal velocity at step {} (t = {:g} s, dt = {:g} s, stable dt = {:g} s)",
+        nsteps + 1, t, dt, dt_stable));
 }
 
 Solver::Solver(const Scene& scene, Options options) : impl_(std::make_unique<Impl>()) {
@@ -405,9 +935,6 @@ Solver::Solver(const Scene& scene, Options options) : impl_(std::make_unique<Imp
                                            : 1;
   s.buffers.assign(static_cast<std::size_t>(s.threads),
                    std::vector<double>(24 * static_cast<std::size_t>(g.nz)));
-  s.ext_prev = s.external_forces(0.0);
-  s.internal_forces();
-  s.finish_accelerations(s.ext_prev);
 }
 
 Solver::~Solver() = default;
@@ -422,92 +949,19 @@ double Solver::eq14_dt() const {
 }
 
 void Solver::advance(double dt) {
-  begin_step(dt);
-  end_step();
-}
-
-void Solver::begin_step(double dt) {
   Impl& s = *impl_;
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw NumericalError(fmt::format("fe: step {} got dt = {:g} s", s.nsteps, dt));
-  const double hdt = 0.5 * dt;
-  const std::size_t N = s.n_nodes;
-  double diss = 0.0;
-  if (s.absorbing) {
-#pragma omp parallel for reduction(+ : diss) schedule(static) num_threads(s.threads)
-    for (std::size_t n = 0; n < N; ++n) {
-      const double c = s.damp[n];
-      double v2 = 0.0;
-      for (int d = 0; d < 3; ++d) {
-        const double vd = s.v[d][n];
-        v2 += vd * vd;
-        const double vh = vd + hdt * (s.a[d][n] - c * vd);
-        s.v[d][n] = vh;
-        s.u[d][n] += dt * vh;
-      }
-      diss += hdt * c * s.mass[n] * v2;
-    }
-  } else {
-#pragma omp parallel for schedule(static) num_threads(s.threads)
-    for (std::size_t n = 0; n < N; ++n)
-      for (int d = 0; d < 3; ++d) {
-        const double vh = s.v[d][n] + hdt * s.a[d][n];
-        s.v[d][n] = vh;
-        s.u[d][n] += dt * vh;
-      }
-  }
-  s.dissipated += diss;
-  // Work of the forces at the old time over the drift (trapezoid, first half).
-  for (const auto& e : s.ext_prev)
-    for (int d = 0; d < 3; ++d) s.work += hdt * s.v[d][e.node] * e.f[static_cast<std::size_t>(d)];
+  const auto ext = s.external_forces(s.t);
+  s.internal_forces();
+  if (s.absorbing)
+    s.update<true>(dt, ext);
+  else
+    s.update<false>(dt, ext);
+  if (s.nsteps == 0) s.initial_energy = s.last.total_j;
   s.dt_last = dt;
   s.t += dt;
-}
-
-void Solver::end_step() {
-  Impl& s = *impl_;
-  const double dt = s.dt_last, hdt = 0.5 * dt;
-  auto ext = s.external_forces(s.t);
-  for (const auto& e : ext)
-    for (int d = 0; d < 3; ++d) s.work += hdt * s.v[d][e.node] * e.f[static_cast<std::size_t>(d)];
-  s.internal_forces();
-  s.finish_accelerations(ext);
-  const std::size_t N = s.n_nodes;
-  double diss = 0.0;
-  bool bad = false;
-  if (s.absorbing) {
-#pragma omp parallel for reduction(+ : diss) reduction(|| : bad) schedule(static) num_threads(s.threads)
-    for (std::size_t n = 0; n < N; ++n) {
-      const double c = s.damp[n], den = 1.0 / (1.0 + hdt * c);
-      double v2 = 0.0;
-      for (int d = 0; d < 3; ++d) {
-        const double vn = (s.v[d][n] + hdt * s.a[d][n]) * den;
-        s.v[d][n] = vn;
-        v2 += vn * vn;
-      }
-      diss += hdt * c * s.mass[n] * v2;
-      bad = bad || !std::isfinite(v2);
-    }
-  } else {
-#pragma omp parallel for reduction(|| : bad) schedule(static) num_threads(s.threads)
-    for (std::size_t n = 0; n < N; ++n) {
-      double v2 = 0.0;
-      for (int d = 0; d < 3; ++d) {
-        const double vn = s.v[d][n] + hdt * s.a[d][n];
-        s.v[d][n] = vn;
-        v2 += vn * vn;
-      }
-      bad = bad || !std::isfinite(v2);
-    }
-  }
-  s.dissipated += diss;
-  s.ext_prev = std::move(ext);
   ++s.nsteps;
-  if (bad || !std::isfinite(s.strain_energy))
-    throw NumericalError(
-        fmt::format("fe: non-finite nodal velocity at step {} (t = {:g} s, dt = {:g} s, "
-                    "stable dt = {:g} s)",
-                    s.nsteps, s.t, dt, s.dt_stable));
 }
 
 double Solver::time() const {
@@ -530,18 +984,7 @@ double Solver::thickness() const {
 }
 
 Energy Solver::energy() const {
-  const Impl& s = *impl_;
-  Energy e;
-  double ke = 0.0;
-  const std::size_t N = s.n_nodes;
-  for (std::size_t n = 0; n < N; ++n)
-    ke += s.mass[n] * (s.v[0][n] * s.v[0][n] + s.v[1][n] * s.v[1][n] + s.v[2][n] * s.v[2][n]);
-  e.kinetic_j = 0.5 * ke;
-  e.strain_j = s.strain_energy;
-  e.external_work_j = s.work;
-  e.dissipated_j = s.dissipated;
-  e.total_j = e.kinetic_j + e.strain_j;
-  return e;
+  return impl_->last;
 }
 
 double Solver::energy_error() const {
@@ -635,9 +1078,6 @@ void Solver::set_initial_state(const Field& uf, const Field& vf) {
           s.v[d][n] = free ? vv[static_cast<std::size_t>(d)] : 0.0;
         }
       }
-  s.internal_forces();
-  s.finish_accelerations(s.ext_prev);
-  s.initial_energy = energy().total_j;
 }
 
 const std::vector<std::size_t>& Solver::tie_nodes() const {

@@ -19,18 +19,22 @@
 //   displacement of its nodes fixed to zero.
 // - Linear elasticity, K = rho0 c0^2 and G0 of the material; small strain.
 // - Integration (Options::integration):
-//   selective_shear (default): every strain component is integrated exactly
+//   incompatible_modes (default): Wilson-Taylor brick, u += sum_a (1 - xi_a^2)
+//     alpha_a per component, the 9 internal modes condensed out once. Exact in
+//     pure bending of a rectangular brick (no shear locking, no Poisson
+//     stiffening through the thickness), passes the patch test, only the 6
+//     rigid-body modes have zero energy: no hourglass control is needed.
+//   selective_shear: every strain component is integrated exactly
 //     (2x2x2 Gauss) except that each shear gradient du_d/dx_m (m != d) is taken
-//     at the element's mid-plane along x_d. For a rectangular brick this removes
-//     the parasitic shear of linear elements in bending (no shear locking) and
-//     leaves no zero-energy mode besides the 6 rigid-body modes, so no hourglass
-//     control is needed; constant-strain patch tests pass exactly.
+//     at the element's mid-plane along x_d: no shear locking, but linear
+//     through-thickness Poisson stiffening (A0 +1.1 % with 4 layers).
 //   full: plain 2x2x2 Gauss (locks in bending: A0 too fast).
 //   one_point: centroid integration plus a Flanagan-Belytschko-type stiffness on
 //     the 12 hourglass modes, scaled by hourglass_coefficient relative to the
 //     fully integrated element's hourglass stiffness.
-// - Lumped mass rho V / 8 per element corner; velocity-Verlet central
-//   difference (u_{n+1} = u_n + dt v_{n+1/2}); the stable step is
+// - Lumped mass rho V / 8 per element corner; leapfrog central difference
+//   (v_{n+1/2} = v_{n-1/2} + dt a_n, u_{n+1} = u_n + dt v_{n+1/2}; the initial
+//   velocity is v_0, the first kick a half step); the stable step is
 //   safety * 2 / omega_max of the element (an upper bound of the grid's
 //   omega_max for lumped mass). Eq. 14's min(h)/cL is reported too: for cubes it
 //   exceeds the exact limit h/(cL sqrt 3) of the 3-D brick, hence the safety.
@@ -155,16 +159,16 @@ class Solver {
 
   double stable_dt() const;
   double eq14_dt() const;  // min(h) / cL of the paper's Eq. 14 (no safety)
-  // One step: advance(dt) == begin_step(dt); end_step(). A coupled stepper sets
-  // coupling forces between the two (they act at the new time).
+  // One central-difference step from time() to time() + dt with the forces at
+  // time() (internal, pulse, coupling). Variable dt is allowed.
   void advance(double dt);
-  void begin_step(double dt);  // half kick with the current forces, drift, t += dt
-  void end_step();             // internal forces at the new positions, half kick
 
   double time() const;
   std::size_t steps() const;
   std::size_t elements() const;  // active (not cut out) elements
   std::size_t nodes() const;     // nodes carrying mass
+  // Energy at the start of the last step (t_n = time() - dt): kinetic
+  // 1/2 m v_{n-1/2}.v_{n+1/2}, strain 1/2 u_n.K u_n (a by-product of the step).
   Energy energy() const;
   // |kinetic + strain + dissipated - work - initial| / max(work, initial, kinetic + strain).
   double energy_error() const;
@@ -187,8 +191,8 @@ class Solver {
 
   // Nodes on the boundary of the cut-out SPH region (all i), for the tie.
   const std::vector<std::size_t>& tie_nodes() const;
-  // Extra nodal forces (N) acting at the current time (after begin_step: the new
-  // time) and kept until changed; constrained components are ignored.
+  // Extra nodal forces (N) acting from the current time on (used by the next
+  // advance) and kept until changed; constrained components are ignored.
   void set_coupling_force(std::size_t node, const std::array<double, 3>& f);
   void clear_coupling_forces();
 

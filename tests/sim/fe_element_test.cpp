@@ -109,6 +109,7 @@ TEST(FeElement, StructuredKernelMatchesDenseAssembly) {
           return std::array<double, 3>{u[3 * n], u[3 * n + 1], u[3 * n + 2]};
         },
         {});
+    s.advance(1e-12);  // the energy at the start of a step is a by-product of it
     const Lame L = al2024();
     const auto k24 = hvi::sim::fe::element_stiffness(g.hx, g.hy, g.hz, L.lambda, L.mu,
                                                      Integration::incompatible_modes, 0.0);

@@ -249,6 +249,7 @@ TEST(FeSolver, CutsTheSphRegionOutAndListsTheTieNodes) {
   s.set_initial_state({}, [&](double, double y, double z) {
     return std::array<double, 3>{1e-3 * std::exp(-((y - 8e-3) * (y - 8e-3) + z * z) / 1e-5), 0, 0};
   });
+  s.advance(s.stable_dt());
   const double e0 = s.energy().total_j;
   for (int i = 0; i < 300; ++i) s.advance(s.stable_dt());
   EXPECT_NEAR(s.energy().total_j, e0, 0.005 * e0);
