@@ -658,21 +658,28 @@ std::vector<std::string> DispersionCurves::modes() const {
 
 namespace {
 
-// Linear interpolation of (slowness, cg) on a mode's samples; the onset (cg = 0)
-// acts as an extra first sample when it lies inside the band.
+// Interpolation of (slowness k/w, cg) on a mode's samples. k(w) is a cubic
+// Hermite with the exact slopes dk/dw = 1/cg (fourth order), or linear in k^2
+// where that cubic would not be monotone (next to a cut-off, where k^2 is linear
+// in w). cg^2 is linear in w: exact to leading order next to an onset, where
+// cg ~ sqrt(w - w_on). From the onset (cg = 0) to the first sample, when the
+// onset lies in the band, k - k_on and cg grow like sqrt(w - w_on).
 std::pair<double, double> interpolate(const DispersionCurves::ModeCurve& c, double f,
                                       double f_lo_band) {
   const auto& pts = c.points;
   if (pts.empty() || !std::isfinite(f)) return {kNaN, kNaN};
   const double eps = 1e-12 * std::max(1.0, std::abs(pts.back().f_hz));
   if (f > pts.back().f_hz + eps) return {kNaN, kNaN};
+  const double w = 2.0 * kPi * f;
+  auto k_of = [](const DispersionPoint& q) { return 2.0 * kPi * q.f_hz / q.phase_m_s; };
   if (f < pts.front().f_hz) {
     const bool onset_inside = c.onset_hz >= f_lo_band && c.onset_hz > 0.0;
     if (!onset_inside || f < c.onset_hz) return {kNaN, kNaN};
-    const double t = (f - c.onset_hz) / (pts.front().f_hz - c.onset_hz);
-    const double s =
-        c.onset_slowness_s_m + t * (1.0 / pts.front().phase_m_s - c.onset_slowness_s_m);
-    return {s, t * pts.front().group_m_s};
+    const DispersionPoint& b = pts.front();
+    const double r = std::sqrt((f - c.onset_hz) / (b.f_hz - c.onset_hz));
+    const double k_on = c.onset_slowness_s_m * 2.0 * kPi * c.onset_hz;
+    const double k = k_on + r * (k_of(b) - k_on);
+    return {k / w, r * b.group_m_s};
   }
   auto it = std::upper_bound(pts.begin(), pts.end(), f,
                              [](double x, const DispersionPoint& q) { return x < q.f_hz; });
@@ -680,8 +687,21 @@ std::pair<double, double> interpolate(const DispersionCurves::ModeCurve& c, doub
   const DispersionPoint& b = *it;
   const DispersionPoint& a = *(it - 1);
   const double t = (f - a.f_hz) / (b.f_hz - a.f_hz);
-  const double s = 1.0 / a.phase_m_s + t * (1.0 / b.phase_m_s - 1.0 / a.phase_m_s);
-  return {s, a.group_m_s + t * (b.group_m_s - a.group_m_s)};
+  const double ka = k_of(a), kb = k_of(b);
+  const double h = 2.0 * kPi * (b.f_hz - a.f_hz);
+  const double dk = kb - ka;
+  const double alpha = h / a.group_m_s / dk, beta = h / b.group_m_s / dk;
+  double k;
+  if (dk > 0.0 && alpha * alpha + beta * beta <= 9.0) {  // Fritsch-Carlson monotone
+    const double t2 = t * t, t3 = t2 * t;
+    k = (2 * t3 - 3 * t2 + 1) * ka + (t3 - 2 * t2 + t) * h / a.group_m_s + (-2 * t3 + 3 * t2) * kb +
+        (t3 - t2) * h / b.group_m_s;
+  } else {
+    k = std::sqrt(ka * ka + t * (kb * kb - ka * ka));
+  }
+  const double g2 =
+      a.group_m_s * a.group_m_s + t * (b.group_m_s * b.group_m_s - a.group_m_s * a.group_m_s);
+  return {k / w, std::sqrt(std::max(0.0, g2))};
 }
 
 }  // namespace

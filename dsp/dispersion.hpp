@@ -81,9 +81,11 @@ class DispersionCurves {
   // Points of one mode sorted by f (empty when it does not propagate in the band).
   // Unknown (not computed) mode: InputError.
   const std::vector<DispersionPoint>& curve(const std::string& mode) const;
-  // Linear interpolation of slowness 1/cp and of cg between samples (and from the
-  // onset to the first sample when the onset lies inside the band). NaN outside
-  // the sampled band or where the mode does not propagate.
+  // Interpolation between samples (and from the onset to the first sample when
+  // the onset lies inside the band): k(w) cubic Hermite with the exact slopes
+  // 1/cg, cg^2 linear in f, square-root growth from an onset; see
+  // docs/dispersion.md for the accuracy. NaN outside the sampled band or where
+  // the mode does not propagate; cp = +inf exactly at a cut-off.
   double phase_velocity(const std::string& mode, double f_hz) const;
   double group_velocity(const std::string& mode, double f_hz) const;
   double cutoff_hz(const std::string& mode) const;
