@@ -1,15 +1,108 @@
-// hvi dispersion: not yet implemented.
+// hvi dispersion: Rayleigh-Lamb phase and group velocity curves of a plate,
+// written as CSV f_hz,mode,phase_m_s,group_m_s (DESIGN.md).
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
 #include <fmt/core.h>
 
 #include "apps/hvi/commands.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "core/material.hpp"
+#include "dsp/dispersion.hpp"
 
 namespace hvi::app {
 
+namespace {
+
+struct DispersionArgs {
+  std::string material;
+  double thickness_m = 0.0;
+  double f_min_hz = 1e3;
+  double f_max_hz = 2e6;
+  std::size_t points = 500;
+  double cl_m_s = std::nan("");
+  double ct_m_s = std::nan("");
+  std::vector<std::string> modes = {"S0", "S1", "S2", "A0", "A1", "A2"};
+  std::string out;
+};
+
+}  // namespace
+
 Runner add_dispersion(CLI::App& app) {
-  app.add_subcommand("dispersion", "(not yet implemented)");
-  return [] {
-    fmt::print(stderr, "hvi: error: 'dispersion' is not implemented yet\n");
-    return 1;
+  auto args = std::make_shared<DispersionArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "dispersion",
+      "Rayleigh-Lamb dispersion curves (phase and group velocity) of an isotropic plate");
+  CLI::Option* material =
+      cmd->add_option("--material", args->material, "material name (data/materials/NAME.toml)");
+  cmd->add_option("--thickness", args->thickness_m, "plate thickness in m, e.g. 0.002")->required();
+  cmd->add_option("--fmin", args->f_min_hz, "lowest frequency in Hz")->capture_default_str();
+  cmd->add_option("--fmax", args->f_max_hz, "highest frequency in Hz")->capture_default_str();
+  cmd->add_option("--points", args->points, "number of linearly spaced frequencies")
+      ->capture_default_str();
+  CLI::Option* cl = cmd->add_option("--cl", args->cl_m_s, "longitudinal speed in m/s (with --ct)");
+  CLI::Option* ct = cmd->add_option("--ct", args->ct_m_s, "shear speed in m/s (with --cl)");
+  cmd->add_option("--modes", args->modes, "modes to compute, e.g. S0,A0,A1")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--out", args->out, "output CSV (f_hz,mode,phase_m_s,group_m_s)")->required();
+  cl->excludes(material);
+  ct->excludes(material);
+
+  return [args, material, cl, ct] {
+    dsp::PlateElastic plate;
+    plate.thickness_m = args->thickness_m;
+    if (material->count() > 0) {
+      const Material m = load_material(args->material);
+      plate.cl_m_s = m.longitudinal_speed_m_s();
+      plate.ct_m_s = m.shear_speed_m_s();
+    } else if (cl->count() > 0 && ct->count() > 0) {
+      plate.cl_m_s = args->cl_m_s;
+      plate.ct_m_s = args->ct_m_s;
+    } else if (cl->count() > 0) {
+      throw InputError("--ct", "required with --cl (shear speed in m/s)");
+    } else if (ct->count() > 0) {
+      throw InputError("--cl", "required with --ct (longitudinal speed in m/s)");
+    } else {
+      throw InputError("--material", "required (or give both --cl and --ct)");
+    }
+    // Name the offending option rather than the solver's parameter.
+    if (!std::isfinite(plate.thickness_m) || !(plate.thickness_m > 0.0))
+      throw InputError("--thickness",
+                       fmt::format("must be positive (m), got {}", plate.thickness_m));
+    if (!std::isfinite(args->f_min_hz) || !(args->f_min_hz > 0.0))
+      throw InputError("--fmin",
+                       fmt::format("must be a positive frequency (Hz), got {}", args->f_min_hz));
+    if (!std::isfinite(args->f_max_hz) || !(args->f_max_hz > args->f_min_hz))
+      throw InputError("--fmax", fmt::format("must exceed --fmin ({} Hz), got {}", args->f_min_hz,
+                                             args->f_max_hz));
+    if (args->points < 2 || args->points > 10'000'000)
+      throw InputError("--points", fmt::format("must be in [2, 1e7], got {}", args->points));
+    if (cl->count() > 0) {
+      try {
+        dsp::validate_plate(plate);
+      } catch (const InputError& e) {
+        throw InputError("--cl/--ct", e.what());
+      }
+    }
+    dsp::DispersionOptions options;
+    options.f_min_hz = args->f_min_hz;
+    options.f_max_hz = args->f_max_hz;
+    options.n_freq = args->points;
+    options.modes = args->modes;
+    dsp::DispersionCurves curves;
+    try {
+      curves = dsp::rayleigh_lamb(plate, options);
+    } catch (const InputError& e) {  // only the mode list is left unchecked here
+      const std::string what = e.what();
+      const std::string prefix = "dispersion options: ";
+      throw InputError("--modes", what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
+    }
+    io::write_text(args->out, curves.to_csv());
+    return 0;
   };
 }
 

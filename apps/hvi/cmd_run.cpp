@@ -1,15 +1,144 @@
-// hvi run: not yet implemented.
-#include <fmt/core.h>
+// hvi run: the whole pipeline on a scene — simulate, analyse the gauge traces
+// (S0/A0 split, spectra, scalograms with Rayleigh-Lamb curves), pick the
+// first-arrival S0, locate the spot, and report the location error against the
+// scene's true impact point in summary.json.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
 
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include "apps/hvi/analysis_output.hpp"
 #include "apps/hvi/commands.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "core/io.hpp"
+#include "dsp/pickers.hpp"
+#include "locate/locator.hpp"
+#include "locate/render.hpp"
+#include "sim/scene.hpp"
+#include "sim/simulate.hpp"
 
 namespace hvi::app {
 
+namespace {
+
+struct RunArgs {
+  std::string scene;
+  std::vector<std::string> overrides;
+  std::string out;
+  std::string speed;  // empty: the target's plate (S0) speed; "auto": estimated
+  int threads = 0;
+  bool quiet = false;
+  bool no_scalograms = false;
+};
+
+int run_pipeline(const RunArgs& a) {
+  const sim::Scene scene = sim::load_scene(a.scene, a.overrides);
+  const std::filesystem::path out = a.out;
+  io::ensure_directory(out);
+
+  sim::InterruptGuard interrupt;
+  sim::SimulateOptions sim_options;
+  sim_options.out_dir = out;
+  sim_options.progress = !a.quiet;
+  sim_options.threads = a.threads;
+  sim_options.stop = interrupt.flag();
+  const sim::SimulationSummary sim_summary = sim::simulate(scene, sim_options);
+  fmt::print("simulated {}: {} steps, {} particles, {} elements, {:.1f} s wall\n", scene.name,
+             sim_summary.steps, sim_summary.particles, sim_summary.elements, sim_summary.wall_s);
+  if (sim_summary.interrupted) {
+    fmt::print(stderr, "hvi: interrupted during the simulation; partial results in {}\n", a.out);
+    return 130;
+  }
+  const TraceSet& traces = sim_summary.traces;
+  if (traces.traces.empty())
+    throw InputError(a.scene,
+                     "no sensor lies in the simulated region: nothing to analyse or locate");
+
+  // Analysis: distances from the true impact point draw the dispersion curves.
+  std::vector<Sensor> sensors;
+  AnalysisRequest request;
+  request.source_label = (out / "traces.csv").string();
+  request.material = scene.target.material.name;
+  request.thickness_m = scene.target.thickness_m;
+  for (const auto& s : sim_summary.sensors) {
+    if (s.source == "none") continue;
+    sensors.push_back({s.id, s.y_m, s.z_m});
+    request.distance_m[s.id] = std::hypot(s.y_m - scene.impact.y_m, s.z_m - scene.impact.z_m);
+  }
+  request.options.scalograms = !a.no_scalograms;
+  write_analysis(traces, request, out / "analysis");
+
+  // First-arrival S0, screened (paper, section 4.2), then location.
+  dsp::PickOptions pick;
+  pick.method = dsp::PickMethod::aic;
+  pick.screen_s0 = true;
+  const std::vector<Arrival> arrivals = dsp::pick_arrivals(traces, pick);
+  io::write_arrivals(out / "arrivals.csv", arrivals);
+
+  locate::Options loc;
+  if (a.speed.empty())
+    loc.speed_m_s = scene.target.material.plate_speed_m_s();
+  else if (a.speed != "auto")
+    loc.speed_m_s = std::stod(a.speed);
+  loc.sensors_where = (out / "sensors.csv").string();
+  loc.arrivals_where = (out / "arrivals.csv").string();
+  const locate::Summary where = locate::locate(sensors, arrivals, loc);
+  nlohmann::json location = locate::to_json(where);
+  const double error_m = std::hypot(where.y_m - scene.impact.y_m, where.z_m - scene.impact.z_m);
+  location["true_point"] = {{"y_m", scene.impact.y_m}, {"z_m", scene.impact.z_m}};
+  location["error_m"] = error_m;
+  locate::RenderOptions render;
+  render.true_y_m = scene.impact.y_m;
+  render.true_z_m = scene.impact.z_m;
+  locate::render_png(out / "image.png", where, sensors, render);
+  io::write_json(out / "location.json", location);
+
+  nlohmann::json summary = sim_summary.to_json();
+  summary["location"] = location;
+  summary["error_m"] = error_m;
+  summary["images"] = {{"location", "image.png"}, {"analysis", "analysis/"}};
+  io::write_json(out / "summary.json", summary);
+  for (const auto& w : where.warnings) fmt::print(stderr, "hvi run: warning: {}\n", w);
+  fmt::print(
+      "located ({:.2f}, {:.2f}) mm +- ({:.2f}, {:.2f}) mm; true ({:.2f}, {:.2f}) mm; error {:.3f} "
+      "mm -> {}\n",
+      where.y_m * 1e3, where.z_m * 1e3, where.sigma_y_m * 1e3, where.sigma_z_m * 1e3,
+      scene.impact.y_m * 1e3, scene.impact.z_m * 1e3, error_m * 1e3,
+      (out / "summary.json").string());
+  return 0;
+}
+
+}  // namespace
+
 Runner add_run(CLI::App& app) {
-  app.add_subcommand("run", "(not yet implemented)");
-  return [] {
-    fmt::print(stderr, "hvi: error: 'run' is not implemented yet\n");
-    return 1;
+  auto a = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "run",
+      "Simulate a scene, analyse its gauge traces, pick the first-arrival S0 and locate the "
+      "impact (summary.json gains location and error_m)");
+  cmd->add_option("scene", a->scene, "scene deck (TOML), e.g. data/scenes/default.toml")
+      ->required();
+  cmd->add_option("--set", a->overrides, "override a scene key, e.g. projectile.angle_deg=32");
+  cmd->add_option("--out", a->out, "output directory")->required();
+  cmd->add_option("--speed", a->speed,
+                  "location speed in m/s, or 'auto' (default: the target's S0 plate speed)");
+  cmd->add_option("--threads", a->threads, "OpenMP threads (0: all)")->capture_default_str();
+  cmd->add_flag("--quiet", a->quiet, "no progress line");
+  cmd->add_flag("--no-scalograms", a->no_scalograms, "spectra only in the analysis");
+  return [a] {
+    if (!a->speed.empty() && a->speed != "auto") {
+      char* end = nullptr;
+      const double v = std::strtod(a->speed.c_str(), &end);
+      if (end == a->speed.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0)
+        throw InputError("--speed", "expected a positive speed in m/s or 'auto'");
+    }
+    return run_pipeline(*a);
   };
 }
 

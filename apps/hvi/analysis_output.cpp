@@ -1,0 +1,102 @@
+#include "apps/hvi/analysis_output.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "apps/hvi/options.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "core/material.hpp"
+#include "dsp/figures.hpp"
+
+namespace hvi::app {
+
+namespace {
+
+nlohmann::json channel_json(const dsp::ChannelAnalysis& c) {
+  nlohmann::json j;
+  j["arrival_s"] = c.arrival_s ? nlohmann::json(*c.arrival_s) : nlohmann::json(nullptr);
+  j["pick_quality"] = c.pick_quality;
+  j["peak_frequency_hz"] = c.peak_frequency_hz;
+  j["energy_fraction_below_1mhz"] = c.energy_fraction_below_1mhz;
+  j["rms"] = c.rms;
+  j["peak_abs"] = c.peak_abs;
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json write_analysis(const TraceSet& traces, const AnalysisRequest& request,
+                              const std::filesystem::path& out) {
+  std::optional<dsp::DispersionCurves> curves;
+  if (request.material) {
+    if (!(request.thickness_m > 0.0) || !std::isfinite(request.thickness_m))
+      throw InputError("--thickness",
+                       "expected a positive plate thickness in metres with --material");
+    const Material m = load_material(*request.material);
+    dsp::DispersionOptions d;
+    d.f_max_hz = std::min(2e6, 0.5 / traces.dt_s);
+    d.n_freq = 400;
+    curves = dsp::rayleigh_lamb(
+        {m.longitudinal_speed_m_s(), m.shear_speed_m_s(), request.thickness_m}, d);
+  }
+  const dsp::Analysis analysis = dsp::analyze(traces, request.options);
+  io::ensure_directory(out);
+  const double f_max = std::min(2e6, 0.5 / traces.dt_s);
+  nlohmann::json report;
+  report["source_file"] = request.source_label;
+  report["sampling_rate_hz"] = 1.0 / traces.dt_s;
+  report["samples"] = traces.samples();
+  if (curves) {
+    report["material"] = *request.material;
+    report["thickness_m"] = request.thickness_m;
+  }
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& g : analysis.gauges) {
+    nlohmann::json j = channel_json(g.raw);
+    j["id"] = g.id;
+    j["channels"] = g.channels;
+    const std::string stem = file_stem(g.id);
+    std::optional<double> r = request.distance_all_m;
+    if (auto it = request.distance_m.find(g.id); it != request.distance_m.end()) r = it->second;
+    if (r) j["source_distance_m"] = *r;
+    auto curves_for = [&](const std::vector<std::string>& modes) {
+      if (!curves || !r) return std::vector<dsp::ArrivalCurve>{};
+      return dsp::arrival_curves(*curves, *r, request.origin_s, modes);
+    };
+    nlohmann::json images;
+    images["spectrum"] = stem + "_spectrum.png";
+    if (g.s0 && g.a0) {
+      j["S0"] = channel_json(*g.s0);
+      j["A0"] = channel_json(*g.a0);
+      dsp::save_spectrum_png(
+          out / (stem + "_spectrum.png"), g.id + ": S0 and A0 amplitude spectra",
+          {{"S0 (top+bottom)/2", &g.s0->spectrum}, {"A0 (top-bottom)/2", &g.a0->spectrum}}, f_max);
+      if (request.options.scalograms) {
+        images["scalogram_S0"] = stem + "_S0_scalogram.png";
+        images["scalogram_A0"] = stem + "_A0_scalogram.png";
+        dsp::save_scalogram_png(out / (stem + "_S0_scalogram.png"), g.id + ": S0 Morlet scalogram",
+                                g.s0->scalogram, curves_for({"S0", "S1", "S2"}), g.s0->arrival_s);
+        dsp::save_scalogram_png(out / (stem + "_A0_scalogram.png"), g.id + ": A0 Morlet scalogram",
+                                g.a0->scalogram, curves_for({"A0", "A1", "A2"}), std::nullopt);
+      }
+    } else {
+      dsp::save_spectrum_png(out / (stem + "_spectrum.png"), g.id + ": amplitude spectrum",
+                             {{g.id, &g.raw.spectrum}}, f_max);
+      if (request.options.scalograms) {
+        images["scalogram"] = stem + "_scalogram.png";
+        dsp::save_scalogram_png(out / (stem + "_scalogram.png"), g.id + ": Morlet scalogram",
+                                g.raw.scalogram, curves_for({"S0", "S1", "S2", "A0", "A1", "A2"}),
+                                g.raw.arrival_s);
+      }
+    }
+    j["images"] = images;
+    list.push_back(std::move(j));
+  }
+  report["traces"] = std::move(list);
+  io::write_json(out / "analysis.json", report);
+  return report;
+}
+
+}  // namespace hvi::app

@@ -1,0 +1,30 @@
+#pragma once
+// Writes what `hvi analyze` writes (analysis.json and the spectrum and
+// scalogram PNGs) for a trace set; shared by `hvi analyze` and `hvi run`.
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/types.hpp"
+#include "dsp/analysis.hpp"
+
+namespace hvi::app {
+
+struct AnalysisRequest {
+  std::string source_label;             // shown in analysis.json
+  std::optional<std::string> material;  // plate material name, for the dispersion curves
+  double thickness_m = 0.0;
+  std::map<std::string, double> distance_m;  // per gauge id: source distance
+  std::optional<double> distance_all_m;      // or one distance for every gauge
+  double origin_s = 0.0;                     // time the source fired
+  dsp::AnalysisOptions options;
+};
+
+// Returns the analysis.json content it wrote to out/analysis.json.
+nlohmann::json write_analysis(const TraceSet& traces, const AnalysisRequest& request,
+                              const std::filesystem::path& out);
+
+}  // namespace hvi::app
