@@ -85,7 +85,10 @@ Runner add_dispersion(CLI::App& app) {
       try {
         dsp::validate_plate(plate);
       } catch (const InputError& e) {
-        throw InputError("--cl/--ct", e.what());
+        const std::string what = e.what();
+        const std::string prefix = "plate: ";
+        throw InputError("--cl/--ct",
+                         what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
       }
     }
     dsp::DispersionOptions options;
