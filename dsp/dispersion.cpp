@@ -439,14 +439,20 @@ std::pair<double, double> find_zgv(const Solver& solver, Family family, int orde
   auto present = [&](double f) {
     return forward_root(solver.roots(family, p.omega_of(f)), order) != nullptr;
   };
+  // lo: a frequency where the branch is absent (the previous grid frequency, or
+  // found by stepping down; a branch n >= 1 is absent near f = 0).
   double lo = f_lo_hint;
-  double step = std::max(f_hi - f_lo_hint, 1e-3 * f_hi);
-  if (!(lo < f_hi) || present(lo)) {
+  if (!(lo > 0.0 && lo < f_hi) || present(lo)) {
+    double step = 1e-3 * f_hi;
     lo = f_hi;
     do {
-      lo = std::max(0.0, lo - step);
+      lo -= step;
       step *= 2.0;
-    } while (lo > 0.0 && present(lo));
+      if (lo <= 1e-6 * f_hi) {
+        lo = 1e-6 * f_hi;
+        break;
+      }
+    } while (present(lo));
   }
   double hi = f_hi;
   for (int it = 0; it < 200 && hi - lo > 1e-13 * hi; ++it) {

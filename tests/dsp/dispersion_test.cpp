@@ -149,6 +149,16 @@ TEST(Dispersion, S1BackwardWaveReportsForwardBranchFromZgv) {
   ASSERT_TRUE(near.has_value());
   EXPECT_LT(near->group_m_s, 50.0);
   EXPECT_NEAR(near->phase_m_s, c.phase_velocity("S1", zgv), 5e-3 * near->phase_m_s);
+  // A band that starts between the ZGV and the cut-off finds the same onset.
+  DispersionOptions o;
+  o.f_min_hz = 1.5e6;
+  o.f_max_hz = 1.7e6;
+  o.n_freq = 11;
+  o.modes = {"S1"};
+  const DispersionCurves inner = rayleigh_lamb(kAl, o);
+  EXPECT_NEAR(inner.onset_hz("S1"), zgv, 1e-10 * zgv);
+  EXPECT_EQ(inner.curve("S1").size(), 11u);
+  EXPECT_TRUE(std::isnan(inner.phase_velocity("S1", 1.49e6)));  // below the band
 }
 
 TEST(Dispersion, ModesPresentExactlyWhereTheyPropagate) {
