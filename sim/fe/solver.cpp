@@ -792,10 +792,11 @@ Solver::Solver(const Scene& scene, Options options) : impl_(std::make_unique<Imp
     auto snap = [](double v, double lo, double hh, int n) {
       return std::clamp(static_cast<int>(std::lround((v - lo) / hh)), 0, n);
     };
-    g.hole_j0 = snap(scene.impact.y_m - 0.5 * ry, ylo, g.hy, g.ny);
-    g.hole_j1 = snap(scene.impact.y_m + 0.5 * ry, ylo, g.hy, g.ny);
-    g.hole_k0 = snap(scene.impact.z_m - 0.5 * rz, zlo, g.hz, g.nz);
-    g.hole_k1 = snap(scene.impact.z_m + 0.5 * rz, zlo, g.hz, g.nz);
+    const double in = std::max(0.0, s.opt.hole_inset_m);
+    g.hole_j0 = snap(scene.impact.y_m - 0.5 * ry + in, ylo, g.hy, g.ny);
+    g.hole_j1 = snap(scene.impact.y_m + 0.5 * ry - in, ylo, g.hy, g.ny);
+    g.hole_k0 = snap(scene.impact.z_m - 0.5 * rz + in, zlo, g.hz, g.nz);
+    g.hole_k1 = snap(scene.impact.z_m + 0.5 * rz - in, zlo, g.hz, g.nz);
     if (g.hole_j1 <= g.hole_j0) g.hole_j1 = std::min(g.ny, g.hole_j0 + 1);
     if (g.hole_k1 <= g.hole_k0) g.hole_k1 = std::min(g.nz, g.hole_k0 + 1);
     if (g.hole_j0 == 0 && g.hole_j1 == g.ny && g.hole_k0 == 0 && g.hole_k1 == g.nz)

@@ -74,6 +74,10 @@ struct Options {
   bool strip_y = false;
   // Cut the SPH region out of the grid when the scene has an SPH near field.
   bool hole = true;
+  // Shrink the cut-out by this much on each side (the tie: the SPH particles
+  // driven by the FE, within 2h of the region's boundary, must lie inside FE
+  // elements). A hole edge on a symmetry plane stays on the plane.
+  double hole_inset_m = 0.0;
   // Replaces the pulse of scene.force (force in N as a function of time) when set;
   // the point and direction stay those of the scene.
   std::function<double(double)> force_history;

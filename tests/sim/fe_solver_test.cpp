@@ -245,6 +245,15 @@ TEST(FeSolver, CutsTheSphRegionOutAndListsTheTieNodes) {
   for (std::size_t n : s.tie_nodes()) EXPECT_GT(s.mass(n), 0.0);
   EXPECT_EQ(s.mass(g.node(2, 1, 14)), 0.0);  // inside the hole
   EXPECT_THROW(s.surface_strain(1e-3, 0.0, Face::top), hvi::InputError);
+  {
+    Options o;
+    o.hole_inset_m = 1e-3;  // the tie's overlap band; the symmetry-plane edge stays
+    Solver inset(sc, o);
+    EXPECT_EQ(inset.grid().hole_j0, 0);
+    EXPECT_EQ(inset.grid().hole_j1, 3);
+    EXPECT_EQ(inset.grid().hole_k0, 13);
+    EXPECT_EQ(inset.grid().hole_k1, 17);
+  }
   // Runs stably with the hole.
   s.set_initial_state({}, [&](double, double y, double z) {
     return std::array<double, 3>{1e-3 * std::exp(-((y - 8e-3) * (y - 8e-3) + z * z) / 1e-5), 0, 0};
