@@ -214,9 +214,9 @@ Index hinkley_onset(const Prepared& p, Index lo, Index hi) {
   return std::min(best, hi - 1);
 }
 
-double snr_quality(const Prepared& p, double onset, double dt, const PickOptions& o) {
+double snr_quality(const Prepared& p, double onset) {
   const Index a = std::clamp<Index>(static_cast<Index>(std::floor(onset)), 0, p.n - 1);
-  const Index len = std::max(p.m, samples_of(0.5 * o.aic_window_s, dt, 1));
+  const Index len = 2 * p.m;
   const Index b = std::min(p.n, a + len + 1);
   const double e_on = *std::max_element(p.energy.begin() + a, p.energy.begin() + b);
   if (!(e_on > p.e_min)) return 0.0;
@@ -224,31 +224,30 @@ double snr_quality(const Prepared& p, double onset, double dt, const PickOptions
 }
 
 // True when the packet starting at `onset` rises above the detection floor.
-bool confirmed(const Prepared& p, double onset, double dt, const PickOptions& o) {
-  return snr_quality(p, std::max(0.0, onset), dt, o) > 0.0;
+bool confirmed(const Prepared& p, double onset) {
+  return snr_quality(p, std::max(0.0, onset)) > 0.0;
 }
 
 // The first threshold / STA-LTA onset whose packet is confirmed: a trigger on a
-// noise excursion is skipped and the search goes on after it .
-std::optional<double> first_threshold(const Prepared& p, double dt, const PickOptions& o) {
+// noise excursion is skipped and the search goes on after it.
+std::optional<double> first_threshold(const Prepared& p, const PickOptions& o) {
   Index from = p.n_pre;
   for (;;) {
     const auto t = threshold_onset(p, o.threshold_factor, from);
     if (!t) return std::nullopt;
-    if (confirmed(p, *t, dt, o)) return t;
+    if (confirmed(p, *t)) return t;
     from = static_cast<Index>(std::ceil(*t)) + p.m;
   }
 }
 
 std::optional<Index> first_sta_lta(const Prepared& p, double dt, const PickOptions& o) {
-  return sta_lta_onset(p, dt, o,
-                       [&](Index k) { return confirmed(p, static_cast<double>(k), dt, o); });
+  return sta_lta_onset(p, dt, o, [&](Index k) { return confirmed(p, static_cast<double>(k)); });
 }
 
 // Initial onset for the two-step methods and the screening window.
 std::optional<Index> coarse_onset(const Prepared& p, double dt, const PickOptions& o) {
   if (auto k = first_sta_lta(p, dt, o)) return k;
-  if (auto t = first_threshold(p, dt, o)) return static_cast<Index>(*t);
+  if (auto t = first_threshold(p, o)) return static_cast<Index>(*t);
   return std::nullopt;
 }
 
@@ -334,7 +333,7 @@ Pick pick_arrival(std::span<const double> x, double t0_s, double dt_s, const Pic
   double sharpness = 1.0;
   switch (o.method) {
     case PickMethod::threshold:
-      onset = first_threshold(p, dt_s, o);
+      onset = first_threshold(p, o);
       break;
     case PickMethod::sta_lta:
       if (auto k = first_sta_lta(p, dt_s, o)) onset = static_cast<double>(*k);
@@ -356,7 +355,7 @@ Pick pick_arrival(std::span<const double> x, double t0_s, double dt_s, const Pic
     }
   }
   if (!onset) return {};
-  const double q = snr_quality(p, std::max(0.0, *onset), dt_s, o) * sharpness;
+  const double q = snr_quality(p, std::max(0.0, *onset)) * sharpness;
   if (!(q > 0.0) || q < o.min_quality) return {};
   return {t0_s + *onset * dt_s, q};
 }

@@ -23,8 +23,8 @@
 //     both started at sigma^2); trigger at the first ratio >= trigger_ratio;
 //     the onset is the last sample before the trigger (at most n_sta back) where
 //     the ratio was <= 1, i.e. where the energy began to rise.
-//   - aic (two-step): on a window of aic_window_s centred on the STA/LTA onset
-//     (threshold onset if STA/LTA never triggers), Maeda's
+//   - aic (two-step): on the window [k0 - W/2, k0 + W/2), W = aic_window_s,
+//     centred on the STA/LTA onset k0 (threshold onset if STA/LTA never triggers), Maeda's
 //     AIC(j) = j ln var(w_0..w_{j-1}) + (L - j) ln var(w_j..w_{L-1});
 //     onset = global minimum j*, reported at t_{j*} - dt/2 (the change lies
 //     between samples j*-1 and j*).
@@ -34,14 +34,14 @@
 //     reported at t_{j*} - dt/2.
 //   Quality q in [0, 1]:
 //     q_snr = clamp((10 log10 E_on - 10 log10 E_min) / 30 dB, 0, 1), where E_on
-//     is max E_k over [onset, onset + max(m, aic_window_s / 2)]: 0 at the noise
+//     is max E_k over [onset, onset + 2m]: 0 at the noise
 //     detection floor, 1 when the onset packet is 30 dB above it.
 //     aic: q = q_snr (1 - exp(-D / 10)), D = the rise of AIC h = max(2, m/4)
 //     samples either side of its minimum (the smaller side); a difference of 10
 //     in AIC is decisive evidence for the change point.
 //     others: q = q_snr.
-//   A threshold or STA/LTA trigger whose packet is not above the floor
-//   (q_snr = 0, a noise excursion) is skipped and the search continues.
+//   A threshold or STA/LTA trigger whose next 2m samples do not rise above the
+//   floor (q_snr = 0, a noise excursion) is skipped and the search continues.
 //   A time is returned only when q > 0 and q >= min_quality; otherwise
 //   {nullopt, 0}.
 //   Screening (screen_s0): the first-arrival packet runs from the STA/LTA (or

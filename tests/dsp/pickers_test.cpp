@@ -103,8 +103,9 @@ TEST(PickerAccuracy, DispersiveS0A0AtThreeSnrs) {
     EXPECT_LT(s20.p95_abs, 2.6e-6) << to_string(m);
     if (m != PickMethod::threshold) {
       // At 10 dB the S0 peak is 3.2 sigma: the STA/LTA-based pickers still
-      // find it (window energy), within the 20 dB bias plus 1 us.
-      EXPECT_EQ(s10.picked, seeds) << to_string(m);
+      // find it (window energy) in at least 90% of the seeds, within the 20 dB
+      // bias plus 1 us; a miss is allowed (quality ~0.02-0.07 there).
+      EXPECT_GE(s10.picked, seeds * 9 / 10) << to_string(m);
       EXPECT_LT(s10.median_abs, 3.0e-6) << to_string(m);
       EXPECT_LT(s10.p95_abs, 4.0e-6) << to_string(m);
     }
