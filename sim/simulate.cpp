@@ -358,7 +358,9 @@ class Gauges {
 HoleEstimate estimate_hole(const Scene& s, const sph::Solver& sph) {
   const auto& p = sph.particles();
   const double dx = sph.spacing(), c = 2.0 * dx;
-  const double front = sph.front_face_x() - dx, back = sph.back_face_x() + dx;
+  // Lips bent out of the plane still count as plate: half a thickness of slack.
+  const double tol = std::max(dx, 0.5 * s.target.thickness_m);
+  const double front = sph.front_face_x() - tol, back = sph.back_face_x() + tol;
   const auto& r = s.resolution;
   const double y_lo = s.physics.symmetry_y ? s.impact.y_m : s.impact.y_m - 0.5 * r.sph_region_y_m;
   const double z_lo = s.physics.symmetry_z ? s.impact.z_m : s.impact.z_m - 0.5 * r.sph_region_z_m;
@@ -373,10 +375,26 @@ HoleEstimate estimate_hole(const Scene& s, const sph::Solver& sph) {
     if (j < 0 || j >= ny || k < 0 || k >= nz) return -1;
     return static_cast<long>(j) * nz + k;
   };
+  // The plate as a whole moves (an SPH patch with free edges takes up the
+  // impact's momentum): the band follows the median normal displacement of the
+  // outer part of the patch, away from the hole.
+  std::vector<double> outer_dx;
+  const double ry = 0.5 * r.sph_region_y_m, rz = 0.5 * r.sph_region_z_m;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.material[i] != 1) continue;
+    const double fy = std::abs(p.y0[i] - s.impact.y_m) / ry,
+                 fz = std::abs(p.z0[i] - s.impact.z_m) / rz;
+    if (std::max(fy, fz) > 0.75) outer_dx.push_back(p.x[i] - p.x0[i]);
+  }
+  double shift = 0.0;
+  if (!outer_dx.empty()) {
+    std::nth_element(outer_dx.begin(), outer_dx.begin() + outer_dx.size() / 2, outer_dx.end());
+    shift = outer_dx[outer_dx.size() / 2];
+  }
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.material[i] != 1) continue;
     if (auto k0 = cell(p.y0[i], p.z0[i]); k0 >= 0) initial[k0] += 1.0;
-    if (p.x[i] < front || p.x[i] > back) continue;
+    if (p.x[i] - shift < front || p.x[i] - shift > back) continue;
     if (auto k1 = cell(p.y[i], p.z[i]); k1 >= 0) now[k1] += 1.0;
   }
   std::vector<double> missing(initial.size(), 0.0);
