@@ -86,6 +86,9 @@ int run_pipeline(const RunArgs& a) {
     loc.speed_m_s = scene.target.material.plate_speed_m_s();
   else if (a.speed != "auto")
     loc.speed_m_s = std::stod(a.speed);
+  // The impact can be anywhere on the plate, not only inside the sensor array.
+  loc.region = locate::Region{-0.5 * scene.target.size_y_m, 0.5 * scene.target.size_y_m,
+                              -0.5 * scene.target.size_z_m, 0.5 * scene.target.size_z_m};
   loc.sensors_where = (out / "sensors.csv").string();
   loc.arrivals_where = (out / "arrivals.csv").string();
   const locate::Summary where = locate::locate(sensors, arrivals, loc);
