@@ -610,15 +610,27 @@ DispersionCurves rayleigh_lamb(const PlateElastic& plate, const DispersionOption
     }
   }
 
-  // Onsets: a branch first seen below its cut-off is a backward wave whose
-  // forward part starts at a ZGV point; find that frequency.
+  // Onsets: a branch that propagates below its cut-off is a backward wave whose
+  // forward part starts at a ZGV point; find that frequency. Seen on the grid
+  // below the cut-off, or (ZGV and cut-off within one grid step) just below it.
   for (std::size_t m = 0; m < ids.size(); ++m) {
-    if (ids[m].order == 0 || first_index[m] == n) continue;
-    const double f_first = freqs[first_index[m]];
-    if (f_first < curves[m].cutoff_hz * (1.0 - 1e-12)) {
-      const double lo_hint = first_index[m] > 0 ? freqs[first_index[m] - 1] : 0.0;
+    if (ids[m].order == 0) continue;
+    const double fc = curves[m].cutoff_hz;
+    double f_present = 0.0, lo_hint = 0.0;
+    if (first_index[m] < n && freqs[first_index[m]] < fc * (1.0 - 1e-12)) {
+      f_present = freqs[first_index[m]];
+      lo_hint = first_index[m] > 0 ? freqs[first_index[m] - 1] : 0.0;
+    } else if (fc > options.f_min_hz && fc <= options.f_max_hz) {
+      const double f_below = fc * (1.0 - 1e-9);
+      if (forward_root(solver.roots(ids[m].family, p.omega_of(f_below)), ids[m].order)) {
+        f_present = f_below;
+        const auto below = std::lower_bound(freqs.begin(), freqs.end(), f_below);
+        lo_hint = below == freqs.begin() ? 0.0 : *(below - 1);
+      }
+    }
+    if (f_present > 0.0) {
       const auto [f_zgv, slowness] =
-          find_zgv(solver, ids[m].family, ids[m].order, f_first, lo_hint);
+          find_zgv(solver, ids[m].family, ids[m].order, f_present, lo_hint);
       curves[m].onset_hz = f_zgv;
       curves[m].onset_slowness_s_m = slowness;
     }

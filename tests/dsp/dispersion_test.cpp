@@ -159,6 +159,12 @@ TEST(Dispersion, S1BackwardWaveReportsForwardBranchFromZgv) {
   EXPECT_NEAR(inner.onset_hz("S1"), zgv, 1e-10 * zgv);
   EXPECT_EQ(inner.curve("S1").size(), 11u);
   EXPECT_TRUE(std::isnan(inner.phase_velocity("S1", 1.49e6)));  // below the band
+  // A grid too coarse to sample between the ZGV and the cut-off still finds it.
+  o.f_min_hz = 1e3;
+  o.f_max_hz = 2e6;
+  o.n_freq = 4;  // 1 kHz, 667 kHz, 1.3337 MHz, 2 MHz: none inside (ZGV, cut-off)
+  const DispersionCurves coarse = rayleigh_lamb(kAl, o);
+  EXPECT_NEAR(coarse.onset_hz("S1"), zgv, 1e-10 * zgv);
 }
 
 TEST(Dispersion, ModesPresentExactlyWhereTheyPropagate) {
