@@ -109,6 +109,26 @@ TraceSet read_traces(const fs::path& path) {
   return read_traces_csv(path);
 }
 
+TraceSet read_traces(const std::vector<fs::path>& paths) {
+  if (paths.empty()) throw InputError("traces", "no traces file given");
+  TraceSet merged = read_traces(paths.front());
+  for (std::size_t i = 1; i < paths.size(); ++i) {
+    TraceSet next = read_traces(paths[i]);
+    const std::string pair = paths[i].string() + " vs " + paths.front().string();
+    if (std::abs(next.dt_s - merged.dt_s) > kUniformTolerance * merged.dt_s)
+      throw InputError(paths[i].string(),
+                       fmt::format("sampling rate {:.6g} Hz differs from {:.6g} Hz of {}",
+                                   1.0 / next.dt_s, 1.0 / merged.dt_s, paths.front().string()));
+    if (std::abs(next.t0_s - merged.t0_s) > kUniformTolerance * merged.dt_s ||
+        next.samples() != merged.samples())
+      throw InputError(paths[i].string(), "time base (start or length) differs from " +
+                                              paths.front().string() + " (" + pair + ")");
+    for (auto& t : next.traces) merged.traces.push_back(std::move(t));
+    check_unique_trace_ids(merged, paths[i].string());
+  }
+  return merged;
+}
+
 void write_traces(const fs::path& path, const TraceSet& traces) {
   if (has_extension(path, {".h5", ".hdf5"}))
     write_traces_h5(path, traces);

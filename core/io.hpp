@@ -18,6 +18,10 @@ void write_sensors(const std::filesystem::path& path, const std::vector<Sensor>&
 // Traces by extension: .h5/.hdf5 (layout in README) or CSV otherwise.
 TraceSet read_traces(const std::filesystem::path& path);
 void write_traces(const std::filesystem::path& path, const TraceSet& traces);
+// Several files recorded together (e.g. one per acquisition card): they must share
+// the sampling rate, start time and length; a mismatch (a 1 MHz file beside a 2 MHz
+// one) is an InputError naming both files. Ids must be unique across files.
+TraceSet read_traces(const std::vector<std::filesystem::path>& paths);
 TraceSet read_traces_csv(const std::filesystem::path& path);
 void write_traces_csv(const std::filesystem::path& path, const TraceSet& traces);
 TraceSet read_traces_h5(const std::filesystem::path& path);

@@ -85,7 +85,7 @@ Prepared prepare(std::span<const double> x, double dt, const PickOptions& o) {
   if (!(ymax > 0.0) || ymax <= 1e-9 * xmax) return p;
   for (Index k = 0; k < p.n_pre; ++k) p.sigma2 += p.y[k] * p.y[k];
   p.sigma2 /= static_cast<double>(p.n_pre);
-  p.sigma_e = std::max(std::sqrt(p.sigma2), 1e-6 * ymax);
+  p.sigma_e = std::max(std::sqrt(p.sigma2), o.noise_floor_fraction * ymax);
   p.m = std::min(samples_of(o.sta_s, dt, 1), p.n);
 
   std::vector<double> y2(x.size());

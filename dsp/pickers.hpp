@@ -80,6 +80,11 @@ struct PickOptions {
   double screen_fraction = 0.1;
   double screen_max_s = 20e-6;
   double min_quality = 0.0;  // a time needs q > 0 (above the detection floor) and q >= this
+  // The noise level is never taken below this fraction of the record's peak. Simulated
+  // records have no noise but carry tiny numerical precursors (an explicit scheme moves
+  // information one cell per step); 1e-3 (60 dB, more than a 12-bit digitiser resolves)
+  // keeps those from triggering and is below the noise of any measured trace.
+  double noise_floor_fraction = 1e-3;
 };
 
 struct Pick {

@@ -1,6 +1,7 @@
 // hvi pick: first-arrival (S0 onset) picks of a trace set, written as the
 // arrivals CSV of DESIGN.md (id,arrival_s,quality; empty arrival_s = no pick).
 // Two-face gauges are split and picked on their S0 half (dsp/mode_split.hpp).
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -15,7 +16,7 @@ namespace hvi::app {
 namespace {
 
 struct PickArgs {
-  std::string traces;
+  std::vector<std::string> traces;
   std::string method = "aic";
   bool screen_s0 = false;
   dsp::PickOptions options;
@@ -28,7 +29,9 @@ Runner add_pick(CLI::App& app) {
   auto args = std::make_shared<PickArgs>();
   CLI::App* cmd = app.add_subcommand(
       "pick", "First-arrival (S0) times of each channel, with a quality in [0,1]");
-  cmd->add_option("TRACES", args->traces, "traces file (.csv, or .h5/.hdf5)")->required();
+  cmd->add_option("TRACES", args->traces,
+                  "traces file(s) (.csv, or .h5/.hdf5); several files must share one time base")
+      ->required();
   cmd->add_option("--method", args->method, "aic, sta-lta, threshold or hinkley")
       ->capture_default_str();
   cmd->add_flag("--screen-s0", args->screen_s0,
@@ -54,7 +57,8 @@ Runner add_pick(CLI::App& app) {
     dsp::PickOptions options = args->options;
     options.method = dsp::parse_pick_method(args->method);  // InputError -> exit 2
     options.screen_s0 = args->screen_s0;
-    const TraceSet traces = io::read_traces(args->traces);
+    const TraceSet traces = io::read_traces(
+        std::vector<std::filesystem::path>(args->traces.begin(), args->traces.end()));
     const auto arrivals = dsp::pick_arrivals(traces, options);
     io::write_arrivals(args->out, arrivals);
     std::size_t picked = 0;

@@ -82,9 +82,11 @@ int run_pipeline(const RunArgs& a) {
   io::write_arrivals(out / "arrivals.csv", arrivals);
 
   locate::Options loc;
-  if (a.speed.empty())
-    loc.speed_m_s = scene.target.material.plate_speed_m_s();
-  else if (a.speed != "auto")
+  // Default: estimate the speed when the sensors over-determine (y, z, t0, v);
+  // otherwise the target's low-frequency S0 plate speed, as in the paper.
+  if (a.speed.empty()) {
+    if (sensors.size() < 5) loc.speed_m_s = scene.target.material.plate_speed_m_s();
+  } else if (a.speed != "auto")
     loc.speed_m_s = std::stod(a.speed);
   // The impact can be anywhere on the plate, not only inside the sensor array.
   loc.region = locate::Region{-0.5 * scene.target.size_y_m, 0.5 * scene.target.size_y_m,
@@ -129,8 +131,10 @@ Runner add_run(CLI::App& app) {
       ->required();
   cmd->add_option("--set", a->overrides, "override a scene key, e.g. projectile.angle_deg=32");
   cmd->add_option("--out", a->out, "output directory")->required();
-  cmd->add_option("--speed", a->speed,
-                  "location speed in m/s, or 'auto' (default: the target's S0 plate speed)");
+  cmd->add_option(
+      "--speed", a->speed,
+      "location speed in m/s, or 'auto' (default: auto with 5 or more sensors, else the "
+      "target's S0 plate speed)");
   cmd->add_option("--threads", a->threads, "OpenMP threads (0: all)")->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_flag("--no-scalograms", a->no_scalograms, "spectra only in the analysis");

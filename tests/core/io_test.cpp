@@ -131,6 +131,23 @@ TEST_F(IoTest, BrokenTraceFiles) {
             std::string::npos);
 }
 
+TEST_F(IoTest, SamplingMismatchBetweenFilesIsAnError) {
+  const auto one_mhz = file("a.csv", "time_s,a\n0,1\n1e-6,2\n2e-6,3\n");
+  const auto two_mhz = file("b.csv", "time_s,b\n0,1\n5e-7,2\n1e-6,3\n");
+  const auto also_one = file("c.csv", "time_s,c\n0,1\n1e-6,2\n2e-6,3\n");
+  const std::string msg = error_of([&] {
+    hvi::io::read_traces(std::vector<fs::path>{one_mhz, two_mhz});
+  });
+  EXPECT_NE(msg.find("b.csv: sampling rate 2e+06 Hz differs from 1e+06 Hz"), std::string::npos)
+      << msg;
+  const auto merged = hvi::io::read_traces(std::vector<fs::path>{one_mhz, also_one});
+  EXPECT_EQ(merged.traces.size(), 2u);
+  EXPECT_NE(error_of([&] {
+              hvi::io::read_traces(std::vector<fs::path>{one_mhz, one_mhz});
+            }).find("duplicate trace id 'a'"),
+            std::string::npos);
+}
+
 TEST_F(IoTest, TracesMustNameSensors) {
   hvi::TraceSet set;
   set.dt_s = 1e-7;

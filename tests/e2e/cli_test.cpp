@@ -70,8 +70,15 @@ TEST_F(Cli, DispersionAcceptance) {
   std::getline(in, header);
   EXPECT_EQ(header, "f_hz,mode,phase_m_s,group_m_s");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  for (const char* mode : {",S0,", ",S1,", ",S2,", ",A0,", ",A1,", ",A2,"})
+  // A2 starts at 2.40 MHz (f d = 4.8 MHz mm): below 2 MHz it does not exist.
+  for (const char* mode : {",S0,", ",S1,", ",S2,", ",A0,", ",A1,"})
     EXPECT_NE(text.find(mode), std::string::npos) << mode;
+  EXPECT_EQ(text.find(",A2,"), std::string::npos);
+  ASSERT_EQ(run("dispersion --cl 6531 --ct 3205 --thickness 0.002 --fmax 3e6 --out " + out).code,
+            0);
+  std::ifstream again(out);
+  const std::string wide((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>());
+  EXPECT_NE(wide.find(",A2,"), std::string::npos);
   expect_bad_input("dispersion --material nosuch --thickness 0.002 --out " + out, "nosuch");
   expect_bad_input("dispersion --material al2024 --thickness -1 --out " + out, "thickness");
 }
@@ -126,6 +133,9 @@ TEST_F(Cli, BadTraceFilesExit2WithOneLine) {
   expect_bad_input("pick " + (dir_ / "missing.csv").string() + " --out " + out, "cannot open");
   expect_bad_input("pick " + data("traces/example/traces.csv") + " --method magic --out " + out,
                    "magic");
+  expect_bad_input("pick " + write("m1.csv", "time_s,a\n0,1\n1e-6,2\n2e-6,1\n") + " " +
+                       write("m2.csv", "time_s,b\n0,1\n5e-7,2\n1e-6,1\n") + " --out " + out,
+                   "m2.csv: sampling rate 2e+06 Hz differs");
   EXPECT_FALSE(fs::exists(out)) << "no output on bad input";
 }
 
