@@ -21,6 +21,7 @@
 #include "sim/models/kernel.hpp"
 #include "sim/models/strength.hpp"
 #include "sim/models/tensor.hpp"
+#include "sim/sph/pair_kernel.hpp"
 
 namespace hvi::sim::sph {
 namespace {
@@ -186,19 +187,6 @@ inline void keep_inside(const Axis& a, double& u, double& v) {
   }
 }
 
-// What the pair pass reads of a neighbour (positions are kept apart so that
-// rejected candidates touch only them).
-struct PairData {
-  double vx, vy, vz;
-  double m, rho, c, vol;  // vol = m / rho
-  double a[6];            // sigma / rho^2 (strength) or a[0] = -p / rho^2
-  double r[6];            // artificial stress / rho^2 (same layout)
-};
-
-constexpr int kAccRho = 0, kAccAx = 1, kAccAy = 2, kAccAz = 3, kAccE = 4, kAccMu = 5, kAccV2 = 6,
-              kAccL = 7, kAccXs = 16;
-constexpr int kAccStride = 19;
-
 void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& ids, int bits,
                 std::vector<std::uint64_t>& tk, std::vector<std::uint32_t>& ti) {
   constexpr int R = 11;
@@ -286,10 +274,12 @@ class Solver::Impl {
   double bx = 0.0, by = 0.0, bz = 0.0, cs = 0.0;
   std::uint64_t ncx = 1, ncy = 1, ncz = 1;
   std::vector<double> sx, sy, sz;  // sorted positions
-  std::vector<PairData> sd;        // sorted pair data
+  // Neighbour data per sorted slot (structure of arrays, see pair_kernel.hpp).
+  std::vector<double> svx, svy, svz, sm, srho, ssnd, svol;
+  std::array<std::vector<double>, 6> sa, sr;
   std::vector<std::uint8_t> sghost;
   std::vector<std::uint32_t> cursor;
-  std::vector<std::vector<double>> acc;  // per thread, kAccStride per slot
+  std::vector<detail::Scratch> nb_lists;  // per thread, neighbour lists
 
   // FE tie.
   std::vector<std::size_t> driven;
@@ -313,10 +303,6 @@ class Solver::Impl {
   void pack();
   template <bool Str, bool AS, bool XS>
   void pair_pass();
-  template <bool Str, bool AS, bool XS>
-  void pair_cell(std::size_t c, double* acc_t, std::vector<std::uint32_t>& nb);
-  template <bool Str>
-  void reduce();
   void half_kick(double half, bool with_s);
   void drift(double dt);
   void check_state() const;
@@ -554,7 +540,7 @@ Solver::Impl::Impl(const Scene& sc, const SolverOptions& options)
     pS[k].assign(n, 0.0);
   }
   L.assign(9 * n, 0.0);
-  acc.resize(static_cast<std::size_t>(threads));
+  nb_lists.resize(static_cast<std::size_t>(threads));
   std::visit([&](const auto& m) { evaluate(m, 0.0); }, models);
 }
 
@@ -685,234 +671,86 @@ std::pair<std::size_t, std::size_t> Solver::Impl::row(std::size_t from_cell, std
 template <bool Str>
 void Solver::Impl::pack() {
   const std::size_t n = P.size(), ns = nslots();
-  sd.resize(ns);
+  for (auto* v : {&svx, &svy, &svz, &sm, &srho, &ssnd, &svol}) v->resize(ns);
+  for (int c = 0; c < (Str ? 6 : 1); ++c) sa[c].resize(ns), sr[c].resize(ns);
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t k = 0; k < ns; ++k) {
     const std::size_t s = order[k];
     const std::size_t i = s < n ? s : g_src[s - n];
     double fy = 1.0, fz = 1.0;
     if (s >= n) fy = g_sy[s - n], fz = g_sz[s - n];
-    PairData& d = sd[k];
-    d.vx = pvx[i];
-    d.vy = fy * pvy[i];
-    d.vz = fz * pvz[i];
-    d.m = P.mass[i];
-    d.rho = prho[i];
-    d.c = pc[i];
-    d.vol = d.m / d.rho;
-    const double ir2 = 1.0 / (d.rho * d.rho);
+    svx[k] = pvx[i];
+    svy[k] = fy * pvy[i];
+    svz[k] = fz * pvz[i];
+    sm[k] = P.mass[i];
+    const double rho = prho[i];
+    srho[k] = rho;
+    ssnd[k] = pc[i];
+    svol[k] = P.mass[i] / rho;
+    const double ir2 = 1.0 / (rho * rho);
     if constexpr (Str) {
       const double f[6] = {1.0, 1.0, 1.0, fy, fz, fy * fz};
       for (int c = 0; c < 6; ++c) {
-        d.a[c] = f[c] * psig[c][i] * ir2;
-        d.r[c] = f[c] * pR[c][i];
+        sa[c][k] = f[c] * psig[c][i] * ir2;
+        sr[c][k] = f[c] * pR[c][i];
       }
     } else {
-      d.a[0] = psig[0][i] * ir2;
-      d.r[0] = pR[0][i];
+      sa[0][k] = psig[0][i] * ir2;
+      sr[0][k] = pR[0][i];
     }
   }
 }
 
 // ---- pair pass -------------------------------------------------------------
 
-template <bool Str, bool AS, bool XS>
-void Solver::Impl::pair_cell(std::size_t c, double* A, std::vector<std::uint32_t>& nb) {
-  const auto key = cell_key[c];
-  const auto cx = static_cast<std::int64_t>(key % ncx);
-  const auto cy = static_cast<std::int64_t>((key / ncx) % ncy);
-  const auto cz = static_cast<std::int64_t>(key / (ncx * ncy));
-  const std::int64_t NX = static_cast<std::int64_t>(ncx), NY = static_cast<std::int64_t>(ncy),
-                     NZ = static_cast<std::int64_t>(ncz);
-  const std::int64_t x0 = std::max<std::int64_t>(cx - 2, 0), x1 = std::min(cx + 2, NX - 1);
-  // Half stencil: the rest of this row, then the rows above (dy > 0, dz = 0)
-  // and the two planes dz = 1, 2 -- every pair of cells once.
-  std::pair<std::size_t, std::size_t> rows[13];
-  int nr = 0;
-  std::size_t span = 0;
-  rows[nr++] = row(c, cx, x1, cy, cz);
-  for (std::int64_t dz = 0; dz <= 2; ++dz)
-    for (std::int64_t dy = dz == 0 ? 1 : -2; dy <= 2; ++dy) {
-      const std::int64_t yy = cy + dy, zz = cz + dz;
-      if (yy < 0 || yy >= NY || zz >= NZ) continue;
-      auto r = row(c, x0, x1, yy, zz);
-      if (r.first < r.second) rows[nr++] = r;
-    }
-  for (int r = 0; r < nr; ++r) span += rows[r].second - rows[r].first;
-  if (nb.size() < span + 8) nb.resize(2 * span + 64);
-
-  const models::CubicSpline3D kern{h};
-  const double h2 = h * h, s2 = 4.0 * h2, kn = kern.norm(), ih = 1.0 / h;
-  const double gq1 = kn / h2, gq2 = -0.5 * kn * ih;
-  const double eta2 = 0.01 * h2;
-  const double* __restrict X = sx.data();
-  const double* __restrict Yp = sy.data();
-  const double* __restrict Zp = sz.data();
-  const PairData* __restrict D = sd.data();
-  const std::uint8_t* G = sghost.data();
-  std::uint32_t* __restrict list = nb.data();
-
-  for (std::size_t i = cell_start[c]; i < cell_start[c + 1]; ++i) {
-    const double xi = X[i], yi = Yp[i], zi = Zp[i];
-    const bool gi = G[i] != 0;
-    // Candidates within the support, branch-free compaction (a ghost pairs
-    // only with real particles).
-    std::size_t cnt = 0;
-    for (int r = 0; r < nr; ++r) {
-      const std::size_t jb = r == 0 ? i + 1 : rows[r].first, je = rows[r].second;
-      if (gi) {
-        for (std::size_t j = jb; j < je; ++j) {
-          const double dxx = xi - X[j], dyy = yi - Yp[j], dzz = zi - Zp[j];
-          list[cnt] = static_cast<std::uint32_t>(j);
-          cnt += (dxx * dxx + dyy * dyy + dzz * dzz < s2) & (G[j] == 0);
-        }
-      } else {
-        for (std::size_t j = jb; j < je; ++j) {
-          const double dxx = xi - X[j], dyy = yi - Yp[j], dzz = zi - Zp[j];
-          list[cnt] = static_cast<std::uint32_t>(j);
-          cnt += dxx * dxx + dyy * dyy + dzz * dzz < s2;
-        }
-      }
-    }
-    if (cnt == 0) continue;
-    const PairData& di = D[i];
-    double a_rho = 0, a_x = 0, a_y = 0, a_z = 0, a_e = 0, a_mu = 0, a_v2 = 0;
-    double l[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-    double xs[3] = {0, 0, 0};
-    for (std::size_t n = 0; n < cnt; ++n) {
-      const std::size_t j = list[n];
-      const double dxx = xi - X[j], dyy = yi - Yp[j], dzz = zi - Zp[j];
-      const double r2 = dxx * dxx + dyy * dyy + dzz * dzz;
-      const PairData& dj = D[j];
-      const double rr = std::sqrt(r2);
-      const double q = rr * ih;
-      double f;  // (1/r) dW/dr
-      double w = 0.0;
-      if (q < 1.0) {
-        f = gq1 * (-2.0 + 1.5 * q);
-        if constexpr (AS || XS) w = kn * (2.0 / 3.0 - q * q + 0.5 * q * q * q);
-      } else {
-        const double tq = 2.0 - q;
-        f = gq2 * tq * tq / rr;
-        if constexpr (AS || XS) w = kn * tq * tq * tq / 6.0;
-      }
-      const double gx = f * dxx, gy = f * dyy, gz = f * dzz;
-      const double vx = di.vx - dj.vx, vy = di.vy - dj.vy, vz = di.vz - dj.vz;
-      const double vr = vx * dxx + vy * dyy + vz * dzz;
-      double* Aj = A + j * kAccStride;
-      double pi_ij = 0.0;
-      if (vr < 0.0) {
-        const double mu = h * vr / (r2 + eta2);
-        pi_ij = (-alpha * 0.5 * (di.c + dj.c) * mu + beta * mu * mu) * 2.0 / (di.rho + dj.rho);
-        a_mu = std::max(a_mu, -mu);
-        Aj[kAccMu] = std::max(Aj[kAccMu], -mu);
-      }
-      const double v2 = vx * vx + vy * vy + vz * vz;
-      a_v2 = std::max(a_v2, v2);
-      Aj[kAccV2] = std::max(Aj[kAccV2], v2);
-      double tx, ty, tz;
-      if constexpr (Str) {
-        double T[6];
-        for (int k = 0; k < 6; ++k) T[k] = di.a[k] + dj.a[k];
-        if constexpr (AS) {
-          const double fr = w * inv_w_dx, f4 = (fr * fr) * (fr * fr);
-          for (int k = 0; k < 6; ++k) T[k] += f4 * (di.r[k] + dj.r[k]);
-        }
-        T[XX] -= pi_ij, T[YY] -= pi_ij, T[ZZ] -= pi_ij;
-        tx = T[XX] * gx + T[XY] * gy + T[XZ] * gz;
-        ty = T[XY] * gx + T[YY] * gy + T[YZ] * gz;
-        tz = T[XZ] * gx + T[YZ] * gy + T[ZZ] * gz;
-      } else {
-        double T = di.a[0] + dj.a[0] - pi_ij;
-        if constexpr (AS) {
-          const double fr = w * inv_w_dx, f4 = (fr * fr) * (fr * fr);
-          T += f4 * (di.r[0] + dj.r[0]);
-        }
-        tx = T * gx, ty = T * gy, tz = T * gz;
-      }
-      const double we = -0.5 * (vx * tx + vy * ty + vz * tz);
-      const double vg = vx * gx + vy * gy + vz * gz;
-      a_rho += dj.m * vg;
-      Aj[kAccRho] += di.m * vg;
-      a_x += dj.m * tx, a_y += dj.m * ty, a_z += dj.m * tz;
-      Aj[kAccAx] -= di.m * tx, Aj[kAccAy] -= di.m * ty, Aj[kAccAz] -= di.m * tz;
-      a_e += dj.m * we;
-      Aj[kAccE] += di.m * we;
-      if constexpr (Str) {
-        const double v[3] = {vx, vy, vz}, g[3] = {gx, gy, gz};
-        for (int p = 0; p < 3; ++p)
-          for (int q2 = 0; q2 < 3; ++q2) {
-            const double vg2 = v[p] * g[q2];
-            l[3 * p + q2] -= dj.vol * vg2;
-            Aj[kAccL + 3 * p + q2] -= di.vol * vg2;
-          }
-      }
-      if constexpr (XS) {
-        const double kw = w * 2.0 / (di.rho + dj.rho);
-        xs[0] -= dj.m * kw * vx, xs[1] -= dj.m * kw * vy, xs[2] -= dj.m * kw * vz;
-        Aj[kAccXs] += di.m * kw * vx, Aj[kAccXs + 1] += di.m * kw * vy,
-            Aj[kAccXs + 2] += di.m * kw * vz;
-      }
-    }
-    double* Ai = A + i * kAccStride;
-    Ai[kAccRho] += a_rho;
-    Ai[kAccAx] += a_x, Ai[kAccAy] += a_y, Ai[kAccAz] += a_z;
-    Ai[kAccE] += a_e;
-    Ai[kAccMu] = std::max(Ai[kAccMu], a_mu);
-    Ai[kAccV2] = std::max(Ai[kAccV2], a_v2);
-    if constexpr (Str)
-      for (int k = 0; k < 9; ++k) Ai[kAccL + k] += l[k];
-    if constexpr (XS)
-      for (int k = 0; k < 3; ++k) Ai[kAccXs + k] += xs[k];
-  }
-}
-
+// Gather over the occupied cells (pair_kernel.hpp). Every particle's rates are
+// written by one thread only, so the schedule can be dynamic (a loaded machine
+// deschedules threads unevenly) and the results still do not depend on it.
 template <bool Str, bool AS, bool XS>
 void Solver::Impl::pair_pass() {
-  const std::size_t ns = nslots(), nc = cell_key.size();
+  const std::size_t nc = cell_key.size();
+  detail::PassContext ctx{};
+  ctx.n = P.size();
+  auto& d = ctx.d;
+  d.x = sx.data(), d.y = sy.data(), d.z = sz.data();
+  d.vx = svx.data(), d.vy = svy.data(), d.vz = svz.data();
+  d.m = sm.data(), d.rho = srho.data(), d.c = ssnd.data(), d.vol = svol.data();
+  for (int c = 0; c < 6; ++c) {
+    d.a[c] = sa[c].empty() ? nullptr : sa[c].data();
+    d.r[c] = sr[c].empty() ? nullptr : sr[c].data();
+  }
+  d.ghost = sghost.data();
+  d.order = order.data();
+  auto& g = ctx.g;
+  g.dense = dense;
+  g.grid_first = grid_first.data();
+  g.cell_key = cell_key.data();
+  g.cell_start = cell_start.data();
+  g.ncells = nc;
+  g.ncx = static_cast<std::int64_t>(ncx);
+  g.ncy = static_cast<std::int64_t>(ncy);
+  g.ncz = static_cast<std::int64_t>(ncz);
+  const models::CubicSpline3D kern{h};
+  auto& k = ctx.k;
+  k.h = h, k.ih = 1.0 / h, k.s2 = 4.0 * h * h, k.kn = kern.norm();
+  k.gq1 = k.kn / (h * h), k.gq2 = -0.5 * k.kn * k.ih, k.eta2 = 0.01 * h * h;
+  k.alpha = alpha, k.beta = beta, k.inv_w_dx = inv_w_dx;
+  auto& o = ctx.out;
+  o.drho = drho.data(), o.ax = ax.data(), o.ay = ay_.data(), o.az = az_.data();
+  o.de = de.data(), o.L = L.data();
+  o.xs_x = xs_x.data(), o.xs_y = xs_y.data(), o.xs_z = xs_z.data();
+  o.signal = dt_signal.data(), o.eps_xsph = eps_xsph;
+  const bool simd = detail::have_avx2();
 #pragma omp parallel num_threads(threads)
   {
-    const auto th = static_cast<std::size_t>(omp_get_thread_num());
-    auto& buf = acc[th];
-    buf.assign(ns * kAccStride, 0.0);
-    double* A = buf.data();
-    std::vector<std::uint32_t> nb(1024);
-#pragma omp for schedule(static, 16)
-    for (std::size_t c = 0; c < nc; ++c) pair_cell<Str, AS, XS>(c, A, nb);
-  }
-  reduce<Str>();
-}
-
-template <bool Str>
-void Solver::Impl::reduce() {
-  const std::size_t n = P.size(), ns = nslots();
-  const auto nt = static_cast<std::size_t>(threads);
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::size_t k = 0; k < ns; ++k) {
-    const std::size_t i = order[k];
-    if (i >= n) continue;
-    double s[kAccStride];
-    const double* a0 = acc[0].data() + k * kAccStride;
-    for (int c = 0; c < kAccStride; ++c) s[c] = a0[c];
-    for (std::size_t th = 1; th < nt; ++th) {
-      const double* a = acc[th].data() + k * kAccStride;
-      const double mu = std::max(s[kAccMu], a[kAccMu]), v2 = std::max(s[kAccV2], a[kAccV2]);
-      for (int c = 0; c < kAccStride; ++c) s[c] += a[c];
-      s[kAccMu] = mu;
-      s[kAccV2] = v2;
+    auto& nb = nb_lists[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(dynamic, 32)
+    for (std::size_t c = 0; c < nc; ++c) {
+      if (simd)
+        detail::gather_cell_avx2<Str, AS, XS>(ctx, c, nb);
+      else
+        detail::gather_cell_base<Str, AS, XS>(ctx, c, nb);
     }
-    drho[i] = s[kAccRho];
-    ax[i] = s[kAccAx];
-    ay_[i] = s[kAccAy];
-    az_[i] = s[kAccAz];
-    de[i] = s[kAccE];
-    if constexpr (Str)
-      for (int c = 0; c < 9; ++c) L[9 * i + static_cast<std::size_t>(c)] = s[kAccL + c];
-    xs_x[i] = eps_xsph * s[kAccXs];
-    xs_y[i] = eps_xsph * s[kAccXs + 1];
-    xs_z[i] = eps_xsph * s[kAccXs + 2];
-    const double sig = pc[i] + std::sqrt(s[kAccV2]) + 1.2 * (alpha * pc[i] + beta * s[kAccMu]);
-    dt_signal[i] = sig;
   }
 }
 

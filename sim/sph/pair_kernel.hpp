@@ -1,0 +1,309 @@
+#pragma once
+// The SPH pair pass as a gather: every real particle sums over all of its
+// neighbours (particles and ghosts) within 2h, so that each particle's rates
+// are written by exactly one thread -- no accumulation buffers, no atomics, no
+// reduction, and results that do not depend on the thread count or schedule.
+// Each pair is evaluated from both sides; what that costs in flops the gather
+// wins back by running the per-pair physics as one SIMD loop over the
+// neighbour list (contiguous accumulators in registers, neighbour data read
+// from structure-of-arrays copies sorted by cell).
+//
+// Internal to sim/sph (included by solver.cpp only). The formulas are those of
+// docs/sph.md, written from particle i's side:
+//   drho_i = sum_j m_j v_ij . g_ij,  a_i = sum_j m_j T_ij g_ij,
+//   de_i = -1/2 sum_j m_j v_ij . (T_ij g_ij),  L_i = -sum_j V_j v_ij (x) g_ij,
+//   T_ij = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I + f_ij^4 (R_i + R_j),
+// g_ij = grad_i W(x_i - x_j). Swapping i and j negates g and v and leaves T
+// unchanged, so the two sides of a pair evaluate bit-identical |terms| and
+// momentum is conserved to the round-off of the sums.
+#include <immintrin.h>
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include <utility>
+#include <vector>
+
+namespace hvi::sim::sph::detail {
+
+// Neighbour data per sorted slot (particles and ghosts), structure of arrays.
+struct SlotData {
+  const double* x;
+  const double* y;
+  const double* z;
+  const double* vx;
+  const double* vy;
+  const double* vz;
+  const double* m;
+  const double* rho;
+  const double* c;
+  const double* vol;   // m / rho
+  const double* a[6];  // sigma / rho^2 (strength) or a[0] = -p / rho^2
+  const double* r[6];  // artificial stress / rho^2, same layout
+  const std::uint8_t* ghost;
+  const std::uint32_t* order;  // slot -> particle (>= n: ghost)
+};
+
+// The cell list as the pass sees it.
+struct CellGrid {
+  bool dense;
+  const std::uint32_t* grid_first;  // dense: first slot of every cell, ncell + 1
+  const std::uint64_t* cell_key;    // occupied cells, ascending
+  const std::uint32_t* cell_start;  // first slot of each occupied cell, + end
+  std::size_t ncells;               // occupied
+  std::int64_t ncx, ncy, ncz;
+
+  std::uint64_t key_of(std::int64_t cx, std::int64_t cy, std::int64_t cz) const {
+    return static_cast<std::uint64_t>((cz * ncy + cy) * ncx + cx);
+  }
+  // Slots of the cells cx0..cx1 of row (cy, cz): one contiguous range.
+  std::pair<std::size_t, std::size_t> row(std::int64_t cx0, std::int64_t cx1, std::int64_t cy,
+                                          std::int64_t cz) const {
+    const auto ka = key_of(cx0, cy, cz);
+    const auto kb = ka + static_cast<std::uint64_t>(cx1 - cx0);
+    if (dense) return {grid_first[ka], grid_first[kb + 1]};
+    const auto b = std::lower_bound(cell_key, cell_key + ncells, ka);
+    const auto e = std::upper_bound(b, cell_key + ncells, kb);
+    return {cell_start[b - cell_key], cell_start[e - cell_key]};
+  }
+};
+
+struct PairConstants {
+  double h, ih, s2, kn, gq1, gq2, eta2;  // kernel: support^2, norm, gradient factors
+  double alpha, beta;                    // viscosity
+  double inv_w_dx;                       // artificial stress: 1 / W(dx)
+};
+
+// Rates of the real particles, indexed by particle.
+struct Rates {
+  double* drho;
+  double* ax;
+  double* ay;
+  double* az;
+  double* de;
+  double* L;  // 9 per particle
+  double* xs_x;
+  double* xs_y;
+  double* xs_z;
+  double* signal;  // CFL signal speed
+  double eps_xsph;
+};
+
+struct PassContext {
+  SlotData d;
+  CellGrid g;
+  PairConstants k;
+  Rates out;
+  std::size_t n;  // real particles
+};
+
+// All real particles of occupied cell c.
+// Per-thread scratch: the neighbour list of one particle with r^2 and r.
+struct Scratch {
+  std::vector<std::uint32_t> list;
+  std::vector<double> r2, r;
+};
+
+// r[k] = sqrt(r2[k]). Kept out of the pair loop: with errno semantics (the
+// default -fmath-errno) the compiler will not vectorise a loop that calls
+// sqrt, so the square roots are taken here with explicit SIMD instructions.
+[[gnu::target("avx2")]] inline void sqrt_all_avx2(const double* __restrict r2, double* __restrict r,
+                                                  std::size_t n) {
+  std::size_t k = 0;
+  for (; k + 4 <= n; k += 4) _mm256_storeu_pd(r + k, _mm256_sqrt_pd(_mm256_loadu_pd(r2 + k)));
+  for (; k < n; ++k) r[k] = _mm_cvtsd_f64(_mm_sqrt_sd(_mm_setzero_pd(), _mm_set_sd(r2[k])));
+}
+inline void sqrt_all_base(const double* __restrict r2, double* __restrict r, std::size_t n) {
+  std::size_t k = 0;
+  for (; k + 2 <= n; k += 2) _mm_storeu_pd(r + k, _mm_sqrt_pd(_mm_loadu_pd(r2 + k)));
+  for (; k < n; ++k) r[k] = _mm_cvtsd_f64(_mm_sqrt_sd(_mm_setzero_pd(), _mm_set_sd(r2[k])));
+}
+
+template <bool Avx2, bool Str, bool AS, bool XS>
+[[gnu::always_inline]] inline void gather_cell(const PassContext& ctx, std::size_t c, Scratch& nb) {
+  const CellGrid& g = ctx.g;
+  const SlotData& D = ctx.d;
+  const PairConstants& K = ctx.k;
+  const std::size_t b0 = g.cell_start[c], b1 = g.cell_start[c + 1];
+  bool any_real = false;
+  for (std::size_t i = b0; i < b1; ++i) any_real |= D.ghost[i] == 0;
+  if (!any_real) return;
+
+  const auto key = static_cast<std::int64_t>(g.cell_key[c]);
+  const std::int64_t cx = key % g.ncx, cy = (key / g.ncx) % g.ncy, cz = key / (g.ncx * g.ncy);
+  const std::int64_t x0 = std::max<std::int64_t>(cx - 2, 0), x1 = std::min(cx + 2, g.ncx - 1);
+  std::pair<std::size_t, std::size_t> rows[25];
+  int nr = 0;
+  std::size_t span = 0;
+  for (std::int64_t dz = -2; dz <= 2; ++dz)
+    for (std::int64_t dy = -2; dy <= 2; ++dy) {
+      const std::int64_t yy = cy + dy, zz = cz + dz;
+      if (yy < 0 || zz < 0 || yy >= g.ncy || zz >= g.ncz) continue;
+      const auto r = g.row(x0, x1, yy, zz);
+      if (r.first < r.second) rows[nr++] = r, span += r.second - r.first;
+    }
+  if (nb.list.size() < span + 8) {
+    nb.list.resize(2 * span + 64);
+    nb.r2.resize(2 * span + 64);
+    nb.r.resize(2 * span + 64);
+  }
+  std::uint32_t* __restrict list = nb.list.data();
+  double* __restrict R2buf = nb.r2.data();
+  double* __restrict Rbuf = nb.r.data();
+
+  const double* __restrict X = D.x;
+  const double* __restrict Y = D.y;
+  const double* __restrict Z = D.z;
+  const double* __restrict VX = D.vx;
+  const double* __restrict VY = D.vy;
+  const double* __restrict VZ = D.vz;
+  const double* __restrict M = D.m;
+  const double* __restrict RHO = D.rho;
+  const double* __restrict C = D.c;
+  const double* __restrict VOL = D.vol;
+  const double* __restrict A0 = D.a[0];
+  const double* __restrict R0 = D.r[0];
+  const double* __restrict A1 = D.a[1];
+  const double* __restrict A2 = D.a[2];
+  const double* __restrict A3 = D.a[3];
+  const double* __restrict A4 = D.a[4];
+  const double* __restrict A5 = D.a[5];
+  const double* __restrict R1 = D.r[1];
+  const double* __restrict R2 = D.r[2];
+  const double* __restrict R3 = D.r[3];
+  const double* __restrict R4 = D.r[4];
+  const double* __restrict R5 = D.r[5];
+  const double h = K.h, ih = K.ih, s2 = K.s2, kn = K.kn, gq1 = K.gq1, gq2 = K.gq2, eta2 = K.eta2,
+               alpha = K.alpha, beta = K.beta, iwdx = K.inv_w_dx;
+
+  for (std::size_t i = b0; i < b1; ++i) {
+    if (D.ghost[i]) continue;
+    const double xi = X[i], yi = Y[i], zi = Z[i];
+    std::size_t cnt = 0;
+    for (int r = 0; r < nr; ++r)
+      for (std::size_t j = rows[r].first; j < rows[r].second; ++j) {
+        const double dxx = xi - X[j], dyy = yi - Y[j], dzz = zi - Z[j];
+        const double r2 = dxx * dxx + dyy * dyy + dzz * dzz;
+        list[cnt] = static_cast<std::uint32_t>(j);
+        R2buf[cnt] = r2;
+        cnt += (r2 < s2) & (j != i);
+      }
+    if constexpr (Avx2)
+      sqrt_all_avx2(R2buf, Rbuf, cnt);
+    else
+      sqrt_all_base(R2buf, Rbuf, cnt);
+    const double vxi = VX[i], vyi = VY[i], vzi = VZ[i], rhoi = RHO[i], ci = C[i];
+    const double ai0 = A0[i], ri0 = R0[i];
+    double ai1 = 0, ai2 = 0, ai3 = 0, ai4 = 0, ai5 = 0, ri1 = 0, ri2 = 0, ri3 = 0, ri4 = 0, ri5 = 0;
+    if constexpr (Str) {
+      ai1 = A1[i], ai2 = A2[i], ai3 = A3[i], ai4 = A4[i], ai5 = A5[i];
+      ri1 = R1[i], ri2 = R2[i], ri3 = R3[i], ri4 = R4[i], ri5 = R5[i];
+    }
+    double s_rho = 0, s_x = 0, s_y = 0, s_z = 0, s_e = 0, s_mu = 0, s_v2 = 0;
+    double l0 = 0, l1 = 0, l2 = 0, l3 = 0, l4 = 0, l5 = 0, l6 = 0, l7 = 0, l8 = 0;
+    double x_x = 0, x_y = 0, x_z = 0;
+#pragma omp simd reduction(+ : s_rho, s_x, s_y, s_z, s_e, l0, l1, l2, l3, l4, l5, l6, l7, l8, \
+                               x_x, x_y, x_z) reduction(max : s_mu, s_v2)
+    for (std::size_t n = 0; n < cnt; ++n) {
+      const std::uint32_t j = list[n];
+      const double dxx = xi - X[j], dyy = yi - Y[j], dzz = zi - Z[j];
+      const double r2 = R2buf[n];
+      const double rr = Rbuf[n];
+      const double q = rr * ih;
+      const double tq = 2.0 - q;
+      // Cubic spline, branch-free: (1/r) dW/dr and W (the outer branch is
+      // discarded where q < 1, so r = 0 of a particle and its own image on a
+      // plane does no harm).
+      // Both branches are evaluated and blended arithmetically (m = 1 or 0,
+      // exact): GCC sinks the operands of a select back into branches and
+      // then, with the default -ftrapping-math, refuses to if-convert them,
+      // which would keep the loop scalar. r is floored for the outer branch
+      // only (a particle and its own image on a plane can coincide, q < 1).
+      const double m_in = q < 1.0 ? 1.0 : 0.0, m_out = 1.0 - m_in;
+      const double rs = rr > 1e-300 ? rr : 1e-300;
+      const double f = m_in * (gq1 * (-2.0 + 1.5 * q)) + m_out * (gq2 * tq * tq / rs);
+      double w = 0.0;
+      if constexpr (AS || XS)
+        w = m_in * (kn * (2.0 / 3.0 - q * q + 0.5 * q * q * q)) + m_out * (kn * tq * tq * tq / 6.0);
+      const double gx = f * dxx, gy = f * dyy, gz = f * dzz;
+      const double vx = vxi - VX[j], vy = vyi - VY[j], vz = vzi - VZ[j];
+      const double vr = vx * dxx + vy * dyy + vz * dzz;
+      const double rhoj = RHO[j];
+      // Monaghan viscosity for approaching pairs (mu = 0 otherwise).
+      const double mu = h * (vr < 0.0 ? vr : 0.0) / (r2 + eta2);
+      const double pi_ij = (-alpha * 0.5 * (ci + C[j]) * mu + beta * mu * mu) * 2.0 / (rhoi + rhoj);
+      s_mu = s_mu > -mu ? s_mu : -mu;
+      const double v2 = vx * vx + vy * vy + vz * vz;
+      s_v2 = s_v2 > v2 ? s_v2 : v2;
+      double tx, ty, tz;
+      if constexpr (Str) {
+        double t0 = ai0 + A0[j], t1 = ai1 + A1[j], t2 = ai2 + A2[j];
+        double t3 = ai3 + A3[j], t4 = ai4 + A4[j], t5 = ai5 + A5[j];
+        if constexpr (AS) {
+          const double fr = w * iwdx, f4 = (fr * fr) * (fr * fr);
+          t0 += f4 * (ri0 + R0[j]), t1 += f4 * (ri1 + R1[j]), t2 += f4 * (ri2 + R2[j]);
+          t3 += f4 * (ri3 + R3[j]), t4 += f4 * (ri4 + R4[j]), t5 += f4 * (ri5 + R5[j]);
+        }
+        t0 -= pi_ij, t1 -= pi_ij, t2 -= pi_ij;
+        tx = t0 * gx + t3 * gy + t4 * gz;
+        ty = t3 * gx + t1 * gy + t5 * gz;
+        tz = t4 * gx + t5 * gy + t2 * gz;
+      } else {
+        double t = ai0 + A0[j] - pi_ij;
+        if constexpr (AS) {
+          const double fr = w * iwdx, f4 = (fr * fr) * (fr * fr);
+          t += f4 * (ri0 + R0[j]);
+        }
+        tx = t * gx, ty = t * gy, tz = t * gz;
+      }
+      const double mj = M[j];
+      const double we = -0.5 * (vx * tx + vy * ty + vz * tz);
+      const double vg = vx * gx + vy * gy + vz * gz;
+      s_rho += mj * vg;
+      s_x += mj * tx, s_y += mj * ty, s_z += mj * tz;
+      s_e += mj * we;
+      if constexpr (Str) {
+        const double vj = VOL[j];
+        l0 -= vj * vx * gx, l1 -= vj * vx * gy, l2 -= vj * vx * gz;
+        l3 -= vj * vy * gx, l4 -= vj * vy * gy, l5 -= vj * vy * gz;
+        l6 -= vj * vz * gx, l7 -= vj * vz * gy, l8 -= vj * vz * gz;
+      }
+      if constexpr (XS) {
+        const double kw = mj * w * 2.0 / (rhoi + rhoj);
+        x_x -= kw * vx, x_y -= kw * vy, x_z -= kw * vz;
+      }
+    }
+    const std::size_t p = D.order[i];
+    const Rates& o = ctx.out;
+    o.drho[p] = s_rho;
+    o.ax[p] = s_x, o.ay[p] = s_y, o.az[p] = s_z;
+    o.de[p] = s_e;
+    if constexpr (Str) {
+      double* L = o.L + 9 * p;
+      L[0] = l0, L[1] = l1, L[2] = l2, L[3] = l3, L[4] = l4, L[5] = l5, L[6] = l6, L[7] = l7,
+      L[8] = l8;
+    }
+    o.xs_x[p] = o.eps_xsph * x_x, o.xs_y[p] = o.eps_xsph * x_y, o.xs_z[p] = o.eps_xsph * x_z;
+    o.signal[p] = ci + std::sqrt(s_v2) + 1.2 * (alpha * ci + beta * s_mu);
+  }
+}
+
+// The same body compiled for AVX2+FMA (chosen at run time) and for the
+// baseline ISA.
+template <bool Str, bool AS, bool XS>
+[[gnu::target("avx2,fma")]] void gather_cell_avx2(const PassContext& ctx, std::size_t c,
+                                                  Scratch& nb) {
+  gather_cell<true, Str, AS, XS>(ctx, c, nb);
+}
+template <bool Str, bool AS, bool XS>
+void gather_cell_base(const PassContext& ctx, std::size_t c, Scratch& nb) {
+  gather_cell<false, Str, AS, XS>(ctx, c, nb);
+}
+
+inline bool have_avx2() {
+  static const bool ok = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return ok;
+}
+
+}  // namespace hvi::sim::sph::detail
