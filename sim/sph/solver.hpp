@@ -27,8 +27,9 @@
 // energy (total energy conserved by the spatial discretisation), Monaghan
 // artificial viscosity and artificial stress, Jaumann-rate hypoelasticity with
 // radial return, kick-drift-kick leapfrog with a predicted state for the
-// rates, adaptive CFL step. One symmetric pair pass per step over a cell list
-// rebuilt every step; OpenMP threads accumulate into private buffers.
+// rates, adaptive CFL step. One pair pass per step over a cell list rebuilt every
+// step, a gather (each particle sums over its neighbours; results independent
+// of the thread count).
 //
 // Units SI. Symmetric tensors are stored xx, yy, zz, xy, xz, yz (tension
 // positive).
