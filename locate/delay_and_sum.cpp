@@ -73,6 +73,8 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void exp2_shifted(fl
   for (std::size_t x = 0; x < n; ++x) v[x] = exp2_kernel(v[x] - shift);
 }
 
+constexpr std::size_t kParallelPixels = 1u << 16;
+
 int thread_count(int requested) {
   return requested > 0 ? requested : omp_get_max_threads();
 }
@@ -137,7 +139,8 @@ DistanceMaps::DistanceMaps(const Grid& grid, const std::vector<Observation>& sen
   for (std::size_t s = 0; s < sensors_; ++s) {
     float* out = data_.data() + s * n;
     const double sy = sensors[s].y_m, sz = sensors[s].z_m;
-#pragma omp parallel for schedule(static)
+    // Small grids stay on one thread: a parallel region costs more than it saves.
+#pragma omp parallel for schedule(static) if (n >= kParallelPixels)
     for (int iz = 0; iz < grid.nz; ++iz) {
       const float dz = static_cast<float>(grid.z(iz) - sz);
       const float y0 = static_cast<float>(grid.y(0) - sy);
@@ -180,7 +183,7 @@ Image delay_and_sum(const DistanceMaps& maps, const std::vector<Observation>& ob
   const bool product = options.fusion == Fusion::product;
   const std::size_t ny = static_cast<std::size_t>(g.ny);
   const std::size_t ns = maps.sensors();
-#pragma omp parallel num_threads(thread_count(options.threads))
+#pragma omp parallel num_threads(thread_count(options.threads)) if (g.size() >= kParallelPixels)
   {
     std::vector<const float*> rows(ns);
 #pragma omp for schedule(static)

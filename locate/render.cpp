@@ -30,7 +30,11 @@ void render_png(const std::filesystem::path& path, const Summary& s,
   const plot::Range yr{g.z0_m * mm, (g.z0_m + g.nz * g.pixel_m) * mm};
   plot::FigureOptions fo;
   fo.width = opt.width_px;
-  fo.height = opt.height_px;
+  // Equal aspect: size the canvas to the region so the map fills it.
+  const double aspect = (yr.hi - yr.lo) / (xr.hi - xr.lo);
+  fo.height = opt.height_px > 0
+                  ? opt.height_px
+                  : std::clamp(static_cast<int>(0.78 * opt.width_px * aspect) + 190, 420, 1400);
   fo.x_label = "y (mm)";
   fo.y_label = "z (mm)";
   fo.equal_aspect = true;

@@ -27,7 +27,7 @@ namespace hvi::locate {
 struct RenderOptions {
   std::optional<double> true_y_m, true_z_m;
   int width_px = 1000;
-  int height_px = 760;
+  int height_px = 0;  // 0: from the region's aspect ratio
   std::string title;  // empty: a title from the result
 };
 
