@@ -22,6 +22,7 @@
 #include "sim/output/gauges_h5.hpp"
 #include "sim/output/snapshots.hpp"
 #include "sim/sph/solver.hpp"
+#include "sim/tie/coupled.hpp"
 
 namespace hvi::sim {
 
@@ -65,6 +66,7 @@ struct Model {
   const Scene& scene;
   std::unique_ptr<sph::Solver> sph;
   std::unique_ptr<fe::Solver> fe;
+  std::unique_ptr<tie::Coupled> tie;  // both: declared last, destroyed first
 
   Model(const Scene& s, const SimulateOptions& o) : scene(s) {
     if (s.physics.near_field == NearField::sph) {
@@ -75,27 +77,32 @@ struct Model {
     if (s.physics.far_field == FarField::fe) {
       fe::Options fo;
       fo.threads = o.threads;
+      // The tie: the SPH band within 2h of the region's edge lies inside FE elements.
+      if (sph) fo.hole_inset_m = tie::hole_inset_m(s, *sph);
       fe = std::make_unique<fe::Solver>(s, fo);
     }
-    if (sph && fe)
-      throw std::runtime_error(
-          "the SPH-FE tie (sim/tie) is not available in this build: run the scene with "
-          "physics.far_field = \"none\" (SPH only) or without a projectile (FE only)");
+    if (sph && fe) tie = std::make_unique<tie::Coupled>(*sph, *fe);
   }
 
   double time() const { return sph ? sph->time() : fe->time(); }
   double stable_dt() const {
+    if (tie) return tie->stable_dt();
     double dt = std::numeric_limits<double>::infinity();
     if (sph) dt = std::min(dt, sph->stable_dt());
     if (fe) dt = std::min(dt, fe->stable_dt());
     return dt;
   }
   void advance(double dt) {
+    if (tie) {
+      tie->advance(dt);
+      return;
+    }
     if (sph) sph->advance(dt);
     if (fe) fe->advance(dt);
   }
   std::size_t steps() const { return sph ? sph->steps() : fe->steps(); }
   double total_energy() const {
+    if (tie) return tie->energy().total_j;
     double e = 0.0;
     if (sph) e += sph->energy().total_j();
     if (fe) {
@@ -105,6 +112,7 @@ struct Model {
     return e;
   }
   double energy_scale() const {
+    if (tie) return tie->energy().scale_j;
     double e = 0.0;
     if (sph) {
       const auto en = sph->energy();

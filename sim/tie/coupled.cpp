@@ -1,0 +1,190 @@
+#include "sim/tie/coupled.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <unordered_map>
+
+#include <fmt/core.h>
+
+#include "core/error.hpp"
+
+namespace hvi::sim::tie {
+
+double hole_inset_m(const Scene& scene, const sph::Solver& sph) {
+  return 2.0 * sph.smoothing_length() + 0.5 * scene.resolution.fe_size_m;
+}
+
+Coupled::Coupled(sph::Solver& sph, fe::Solver& fe) : sph_(sph), fe_(fe) {
+  const auto driven = sph_.driven_particles();
+  const auto& P = sph_.particles();
+  const auto& g = fe_.grid();
+  is_driven_.assign(P.size(), 0);
+  std::unordered_map<std::size_t, std::size_t> slot_of;
+  bonds_.reserve(driven.size());
+  const double tol = 1e-9;
+  for (const std::size_t i : driven) {
+    is_driven_[i] = 1;
+    Bond b;
+    b.x0 = {P.x0[i], P.y0[i], P.z0[i]};
+    const double u[3] = {(b.x0[0] - g.x0) / g.hx, (b.x0[1] - g.y0) / g.hy, (b.x0[2] - g.z0) / g.hz};
+    const int n[3] = {g.nx, g.ny, g.nz};
+    int idx[3];
+    double loc[3];
+    for (int a = 0; a < 3; ++a) {
+      if (u[a] < -tol || u[a] > n[a] + tol)
+        throw InputError("sim::tie",
+                         fmt::format("driven SPH particle {} at ({:g}, {:g}, {:g}) m lies outside "
+                                     "the FE grid",
+                                     i, b.x0[0], b.x0[1], b.x0[2]));
+      idx[a] = std::clamp(static_cast<int>(std::floor(u[a])), 0, n[a] - 1);
+      loc[a] = std::clamp(u[a] - idx[a], 0.0, 1.0);
+    }
+    // A particle on an element face next to the cut-out belongs to the FE side.
+    for (int a = 1; a < 3 && g.has_hole() && g.in_hole(idx[1], idx[2]); ++a) {
+      if (loc[a] < 1e-9 && idx[a] > 0) {
+        --idx[a];
+        loc[a] = 1.0;
+        if (g.in_hole(idx[1], idx[2])) ++idx[a], loc[a] = 0.0;
+      } else if (loc[a] > 1.0 - 1e-9 && idx[a] < n[a] - 1) {
+        ++idx[a];
+        loc[a] = 0.0;
+        if (g.in_hole(idx[1], idx[2])) --idx[a], loc[a] = 1.0;
+      }
+    }
+    if (g.has_hole() && g.in_hole(idx[1], idx[2]))
+      throw InputError("sim::tie",
+                       fmt::format("driven SPH particle {} at ({:g}, {:g}, {:g}) m lies in the FE "
+                                   "cut-out: build the FE with hole_inset_m >= 2h",
+                                   i, b.x0[0], b.x0[1], b.x0[2]));
+    for (int a = 0; a < 2; ++a)
+      for (int c = 0; c < 2; ++c)
+        for (int d = 0; d < 2; ++d) {
+          const int corner = 4 * a + 2 * c + d;
+          const std::size_t node = g.node(idx[0] + a, idx[1] + c, idx[2] + d);
+          auto [it, fresh] = slot_of.try_emplace(node, nodes_.size());
+          if (fresh) nodes_.push_back(node);
+          b.slot[static_cast<std::size_t>(corner)] = it->second;
+          b.w[static_cast<std::size_t>(corner)] = (a ? loc[0] : 1.0 - loc[0]) *
+                                                  (c ? loc[1] : 1.0 - loc[1]) *
+                                                  (d ? loc[2] : 1.0 - loc[2]);
+        }
+    bonds_.push_back(b);
+  }
+  pos_.resize(3 * bonds_.size());
+  vel_.resize(3 * bonds_.size());
+  node_f_.resize(nodes_.size());
+}
+
+double Coupled::stable_dt() const {
+  return std::min(sph_.stable_dt(), fe_.stable_dt());
+}
+
+double Coupled::time() const {
+  return fe_.time();
+}
+std::size_t Coupled::steps() const {
+  return steps_;
+}
+std::size_t Coupled::driven() const {
+  return bonds_.size();
+}
+
+void Coupled::advance(double dt) {
+  if (!(dt > 0.0) || !std::isfinite(dt))
+    throw NumericalError(fmt::format("tie: step {} got dt = {:g} s", steps_ + 1, dt));
+  const std::size_t nb = bonds_.size();
+  // 1. SPH forces on the driven band -> nodal forces (partition of unity).
+  const std::vector<double> F = sph_.driven_forces();
+  std::fill(node_f_.begin(), node_f_.end(), std::array<double, 3>{});
+  for (std::size_t k = 0; k < nb; ++k) {
+    const Bond& b = bonds_[k];
+    for (std::size_t a = 0; a < 8; ++a) {
+      auto& f = node_f_[b.slot[a]];
+      for (std::size_t d = 0; d < 3; ++d) f[d] += b.w[a] * F[3 * k + d];
+    }
+  }
+  fe_.clear_coupling_forces();
+  for (std::size_t s = 0; s < nodes_.size(); ++s) fe_.set_coupling_force(nodes_[s], node_f_[s]);
+
+  // 2. Driven positions from u_n; node velocities before the step (for the work).
+  std::vector<std::array<double, 3>> v_old(nodes_.size()), u_n(nodes_.size());
+  for (std::size_t s = 0; s < nodes_.size(); ++s) {
+    v_old[s] = fe_.velocity(nodes_[s]);
+    u_n[s] = fe_.displacement(nodes_[s]);
+  }
+  const double h = 0.5 * (last_dt_ + dt);  // the FE's kick length at t_n
+  fe_.advance(dt);
+  double w = 0.0;
+  for (std::size_t s = 0; s < nodes_.size(); ++s) {
+    const auto vn = fe_.velocity(nodes_[s]);
+    for (std::size_t d = 0; d < 3; ++d) w += node_f_[s][d] * 0.5 * (v_old[s][d] + vn[d]) * h;
+  }
+  coupling_work_ += w;
+  for (std::size_t k = 0; k < nb; ++k) {
+    const Bond& b = bonds_[k];
+    double x[3] = {b.x0[0], b.x0[1], b.x0[2]}, v[3] = {0.0, 0.0, 0.0};
+    for (std::size_t a = 0; a < 8; ++a) {
+      const std::size_t s = b.slot[a];
+      const auto vn = fe_.velocity(nodes_[s]);
+      for (std::size_t d = 0; d < 3; ++d) {
+        x[d] += b.w[a] * u_n[s][d];
+        v[d] += b.w[a] * vn[d];
+      }
+    }
+    for (std::size_t d = 0; d < 3; ++d) {
+      pos_[3 * k + d] = x[d];
+      vel_[3 * k + d] = v[d];
+    }
+  }
+  sph_.set_driven_state(pos_, vel_);
+  // 3. SPH step; its drift carries the band to X + N u_{n+1}.
+  sph_.advance(dt);
+  last_dt_ = dt;
+  ++steps_;
+}
+
+std::array<double, 3> Coupled::momentum() const {
+  std::array<double, 3> p{};
+  const auto& P = sph_.particles();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (is_driven_[i]) continue;
+    p[0] += P.mass[i] * P.vx[i];
+    p[1] += P.mass[i] * P.vy[i];
+    p[2] += P.mass[i] * P.vz[i];
+  }
+  const std::size_t nn = fe_.grid().node_count();
+  for (std::size_t n = 0; n < nn; ++n) {
+    const double m = fe_.mass(n);
+    if (m <= 0.0) continue;
+    const auto v = fe_.velocity(n);
+    for (std::size_t d = 0; d < 3; ++d) p[d] += m * v[d];
+  }
+  if (last_dt_ > 0.0) {
+    const std::vector<double> F = sph_.driven_forces();
+    for (std::size_t k = 0; k < bonds_.size(); ++k)
+      for (std::size_t d = 0; d < 3; ++d) p[d] += 0.5 * last_dt_ * F[3 * k + d];
+  }
+  return p;
+}
+
+Energy Coupled::energy() const {
+  Energy e;
+  const auto& P = sph_.particles();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    e.sph_internal_j += P.mass[i] * P.e[i];
+    if (!is_driven_[i])
+      e.sph_kinetic_free_j +=
+          0.5 * P.mass[i] * (P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i] + P.vz[i] * P.vz[i]);
+  }
+  const auto fe = fe_.energy();
+  e.fe_j = fe.total_j + fe.dissipated_j;
+  e.coupling_work_j = coupling_work_;
+  e.pulse_work_j = fe.external_work_j - coupling_work_;
+  e.total_j = e.sph_kinetic_free_j + e.sph_internal_j + e.fe_j - e.pulse_work_j;
+  e.scale_j = e.sph_kinetic_free_j + std::abs(e.sph_internal_j) + e.fe_j;
+  return e;
+}
+
+}  // namespace hvi::sim::tie

@@ -1,0 +1,95 @@
+#pragma once
+// Tie-type bonding of the SPH near field to the FE far field (paper section
+// 2.2, issue 5): one stepper that advances both solvers together so that a wave
+// leaving the SPH impact region runs on into the hex plate.
+//
+// Why this form: the FE grid is built with its cut-out shrunk by 2h (plus half
+// an element for the snapping, hole_inset_m() below; fe::Options::hole_inset_m), so the SPH
+// particles within 2h of the SPH region's lateral boundary (sph::Solver::driven_particles(), the
+// band whose kernel reaches outside the region) lie inside FE elements. Those particles are the
+// overlap: their kinematics belongs to the FE, their forces belong to the SPH. Each driven particle
+// is bound, at its reference position X, to the element holding it with the trilinear shape
+// functions N_a(X) (sum_a N_a = 1).
+//
+// Maths contract, one step of dt from t_n (both solvers are leapfrogs on the
+// same clock):
+//   1. F_k = SPH force on driven particle k at t_n (from the last rate
+//      evaluation); nodal coupling force f_a = sum_k N_a(X_k) F_k. As the N_a
+//      sum to one, sum_a f_a = sum_k F_k: the FE receives exactly the impulse
+//      the free SPH particles lose (pair forces are antisymmetric).
+//   2. Driven particles: x_k = X_k + sum_a N_a u_a(t_n), then fe.advance(dt)
+//      (v_{n+1/2}, u_{n+1}), then v_k = sum_a N_a v_a(n+1/2); the SPH drift
+//      x += dt v puts them at X + N u_{n+1}, the FE's own position.
+//   3. sph.advance(dt) (driven particles are not kicked).
+// Momentum: P = sum_free m v (SPH, t_{n+1}) + sum_nodes m v_{n+1/2} (FE) +
+// (dt/2) sum_k F_k(t_{n+1}) (the half kick the FE has not yet taken) is
+// conserved to round-off by this scheme (the FE's leapfrog uses
+// (dt_{n-1} + dt_n)/2 for its kick, as the SPH's two half kicks do). The
+// driven particles' own mass is not counted: the FE carries that inertia.
+// Energy: E = K_free + U (SPH internal energy of all particles) + FE (kinetic +
+// strain + dissipated) - (FE external work - coupling work), where the
+// coupling work sum_n dt sum_k F_k . v_k is the energy the FE received through
+// the tie; the SPH loses the same power F_k . v_k through its driven band, so
+// E is the conserved quantity of the coupled model (the FE force pulse, if
+// any, is the only external work).
+// Time step: stable_dt() = min of the two solvers' stable steps.
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "sim/fe/solver.hpp"
+#include "sim/sph/solver.hpp"
+
+namespace hvi::sim::tie {
+
+struct Energy {
+  double sph_kinetic_free_j = 0.0;  // SPH kinetic energy of the non-driven particles
+  double sph_internal_j = 0.0;      // SPH internal energy, all particles
+  double fe_j = 0.0;                // FE kinetic + strain + dissipated
+  double coupling_work_j = 0.0;     // work of the tie forces on the FE
+  double pulse_work_j = 0.0;        // FE external work other than the tie (force pulse)
+  double total_j = 0.0;             // the conserved sum (see the header)
+  double scale_j = 0.0;             // magnitude for relative errors: K + U + FE
+};
+
+// The FE cut-out inset that puts every driven particle inside an FE element:
+// 2h plus half an element (the FE snaps the cut-out's edges to the nearest
+// element boundary, which may move an edge outward by half an element).
+double hole_inset_m(const Scene& scene, const sph::Solver& sph);
+
+class Coupled {
+ public:
+  // Binds every driven particle to its FE element. Throws InputError when a
+  // driven particle lies outside the FE grid or in its cut-out (the FE was not
+  // built with hole_inset_m >= 2h). The solvers must outlive the stepper.
+  Coupled(sph::Solver& sph, fe::Solver& fe);
+
+  double stable_dt() const;
+  void advance(double dt);  // both solvers from time() to time() + dt
+  double time() const;
+  std::size_t steps() const;
+  std::size_t driven() const;  // number of tied particles
+
+  std::array<double, 3> momentum() const;  // the conserved P of the header, kg m/s
+  Energy energy() const;
+
+ private:
+  struct Bond {
+    std::array<std::size_t, 8> slot{};  // index into nodes_
+    std::array<double, 8> w{};          // N_a(X)
+    std::array<double, 3> x0{};         // reference position
+  };
+  sph::Solver& sph_;
+  fe::Solver& fe_;
+  std::vector<std::size_t> nodes_;  // distinct FE nodes carrying tie forces
+  std::vector<Bond> bonds_;         // one per driven particle, in driven order
+  std::vector<char> is_driven_;     // per SPH particle
+  double coupling_work_ = 0.0;
+  double last_dt_ = 0.0;
+  std::size_t steps_ = 0;
+  // Scratch.
+  std::vector<double> pos_, vel_;
+  std::vector<std::array<double, 3>> node_f_;
+};
+
+}  // namespace hvi::sim::tie

@@ -1,0 +1,150 @@
+// SPH-FE tie (sim/tie/coupled.hpp): momentum across the interface conserved to
+// round-off, and a coupled impact run stays finite with its energy balance.
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "sim/fe/solver.hpp"
+#include "sim/scene.hpp"
+#include "sim/simulate.hpp"
+#include "sim/sph/solver.hpp"
+#include "sim/tie/coupled.hpp"
+
+namespace {
+
+using namespace hvi::sim;
+
+// A small oblique impact (no symmetry plane, so all three momentum components
+// are free): 2 mm sphere at 3 km/s, 30 degrees, on a 2 mm plate 24 x 24 mm
+// with an 8 x 8 mm SPH spot, 0.5 mm particles, 1 mm elements, 4 layers.
+Scene small_scene(const std::vector<std::string>& extra = {}) {
+  const auto path = std::filesystem::temp_directory_path() / "hvi_tie_test_scene.toml";
+  {
+    std::ofstream f(path);
+    f << R"(name = "tie-small"
+[projectile]
+material = "al1100"
+shape = "sphere"
+diameter_m = 0.002
+velocity_m_s = 3000.0
+angle_deg = 30.0
+[target]
+material = "al2024"
+size_y_m = 0.024
+size_z_m = 0.024
+thickness_m = 0.002
+[impact]
+y_m = 0.0
+z_m = 0.0
+[resolution]
+sph_spacing_m = 0.0005
+smoothing_ratio = 1.3
+sph_region_y_m = 0.008
+sph_region_z_m = 0.008
+fe_size_m = 0.001
+fe_layers = 4
+[time]
+end_s = 4e-6
+cfl = 0.3
+gauge_rate_hz = 10e6
+snapshot_interval_s = 0.0
+[physics]
+near_field = "sph"
+far_field = "fe"
+eos = "shock"
+strength = "steinberg_guinan"
+failure = "principal_stress"
+thermal = true
+symmetry_y = false
+symmetry_z = false
+absorbing_edges = false
+[[sensors]]
+id = "S1"
+y_m = 0.0
+z_m = 0.010
+[[sensors]]
+id = "S2"
+y_m = 0.010
+z_m = 0.0
+)";
+  }
+  return load_scene(path, extra);
+}
+
+struct Pair {
+  sph::Solver sph;
+  fe::Solver fe;
+  Pair(const Scene& s, double inset) : sph(s), fe(s, fe_options(inset)) {}
+  static fe::Options fe_options(double inset) {
+    fe::Options o;
+    o.hole_inset_m = inset;
+    return o;
+  }
+};
+
+TEST(Tie, MomentumAcrossTheInterfaceIsConservedToRoundOff) {
+  const Scene s = small_scene();
+  sph::Solver probe(s);
+  Pair m(s, tie::hole_inset_m(s, probe));
+  tie::Coupled c(m.sph, m.fe);
+  ASSERT_GT(c.driven(), 0u);
+  const auto p0 = c.momentum();
+  const double scale = std::sqrt(p0[0] * p0[0] + p0[1] * p0[1] + p0[2] * p0[2]);
+  ASSERT_GT(scale, 0.0);
+  double max_force = 0.0;
+  double max_dev = 0.0;
+  for (int n = 0; n < 150; ++n) {
+    c.advance(0.9 * c.stable_dt());  // variable steps
+    const auto p = c.momentum();
+    for (int d = 0; d < 3; ++d) max_dev = std::max(max_dev, std::abs(p[d] - p0[d]) / scale);
+    for (double f : m.sph.driven_forces()) max_force = std::max(max_force, std::abs(f));
+  }
+  std::printf(
+      "tie: %zu driven particles, max |dP|/|P0| = %.2e over 150 steps, max tie force %g N\n",
+      c.driven(), max_dev, max_force);
+  EXPECT_GT(max_force, 0.0);  // the wave reached the band: forces did cross
+  EXPECT_LT(max_dev, 1e-11);
+}
+
+TEST(Tie, RejectsAnFeGridThatDoesNotHoldTheDrivenBand) {
+  const Scene s = small_scene();
+  Pair m(s, 0.0);
+  EXPECT_THROW(tie::Coupled(m.sph, m.fe), hvi::InputError);
+}
+
+// The driver on a small coupled scene: finite, stable, energy balanced, and the
+// FE-side sensors see the wave that left the SPH spot.
+TEST(Tie, CoupledImpactRunIsStableAndTheWaveReachesTheFeSensors) {
+  const Scene s = small_scene();
+  SimulateOptions o;
+  o.progress = false;
+  const auto r = simulate(s, o);
+  ASSERT_FALSE(r.interrupted);
+  EXPECT_TRUE(r.stop_reason.empty()) << r.stop_reason;
+  EXPECT_NEAR(r.end_time_s, 4e-6, 1e-12);
+  std::printf("tie run: %zu particles, %zu elements, %zu steps, energy error %.2e\n", r.particles,
+              r.elements, r.steps, r.energy_error);
+  EXPECT_LT(r.energy_error, 0.02);
+  ASSERT_EQ(r.sensors.size(), 2u);
+  for (const auto& q : r.sensors) {
+    EXPECT_EQ(q.source, "fe") << q.id;
+    double peak = 0.0;
+    for (double v : q.top.eps_path) {
+      ASSERT_TRUE(std::isfinite(v));
+      peak = std::max(peak, std::abs(v));
+    }
+    std::printf("  %s peak strain %.3e\n", q.id.c_str(), peak);
+    // The S0 front (~5.4 km/s) covers the ~6 mm from the SPH edge well within 4 us.
+    EXPECT_GT(peak, 1e-6) << q.id;
+    EXPECT_LT(peak, 0.05) << q.id;
+  }
+}
+
+}  // namespace
