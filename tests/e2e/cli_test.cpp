@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -143,6 +144,40 @@ TEST_F(Cli, UnknownOptionIsBadInput) {
   const Result r = run("dispersion --colour red");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err.rfind("hvi: error: ", 0), 0u) << r.err;
+}
+
+TEST_F(Cli, LocateAcceptance) {
+  const fs::path loc = dir_ / "loc";
+  ASSERT_EQ(run("locate --sensors " + data("arrivals/sensors.csv") + " --arrivals " +
+                data("arrivals/example.csv") + " --speed 5300 --out " + loc.string())
+                .code,
+            0);
+  std::ifstream jf(loc / "location.json");
+  const auto j = nlohmann::json::parse(jf);
+  for (const char* key : {"y_m", "z_m", "sigma_y_m", "sigma_z_m", "speed_m_s", "rms_residual_s",
+                          "sensors_used", "sensors_rejected", "image_peak"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  // data/arrivals/README.md: the true spot is (25, 40) mm, arrival noise 0.1 us.
+  EXPECT_LT(std::hypot(j["y_m"].get<double>() - 0.025, j["z_m"].get<double>() - 0.040), 3e-3);
+  EXPECT_TRUE(fs::exists(loc / "image.png"));
+
+  const fs::path loc2 = dir_ / "loc2";
+  ASSERT_EQ(run("locate --sensors " + data("traces/example/sensors.csv") + " --traces " +
+                data("traces/example/traces.csv") + " --speed 5300 --out " + loc2.string())
+                .code,
+            0);
+  EXPECT_TRUE(fs::exists(loc2 / "arrivals.csv"));
+  const fs::path loc3 = dir_ / "loc3";
+  ASSERT_EQ(run("locate --sensors " + data("layouts/square-8.csv") + " --arrivals " +
+                data("arrivals/example-square-8.csv") + " --speed auto --out " + loc3.string())
+                .code,
+            0);
+  std::ifstream jf3(loc3 / "location.json");
+  const auto j3 = nlohmann::json::parse(jf3);
+  EXPECT_NEAR(j3["speed_m_s"].get<double>(), 5300.0, 100.0);
+  expect_bad_input("locate --sensors " + data("arrivals/sensors.csv") + " --arrivals " +
+                       data("arrivals/example.csv") + " --speed 0 --out " + loc3.string(),
+                   "speed");
 }
 
 }  // namespace
