@@ -26,11 +26,12 @@ function(hvi_add_tests module)
     if(module STREQUAL "e2e")  # e2e tests run the hvi command itself
       add_dependencies(${exe} hvi)
     endif()
-    set(labels ${module})
+    # One label per test: gtest_discover_tests would split a list into separate arguments.
+    set(label ${module})
     if(kind STREQUAL "heavy")
-      list(APPEND labels heavy)
+      set(label heavy)
     endif()
-    gtest_discover_tests(${exe} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${exe} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
   endforeach()
 endfunction()
 
