@@ -1,19 +1,10 @@
 #!/usr/bin/env bash
-# The main job: build, then run hvi on the bundled default data into out/default.
+# The main job: build, then simulate the bundled default scene (3 mm Al 1100 sphere at
+# 4117 m/s on a 2 mm Al 2024 plate, the paper's four sensors), analyse the gauge traces,
+# pick the first-arrival S0 and locate the impact. Results in out/default (or $1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-hvi=build/release/bin/hvi
 out=${1:-out/default}
-mkdir -p "$out"
-if $hvi run --help >/dev/null 2>&1 && [ -f data/scenes/default.toml ] && \
-   ! $hvi run --help 2>&1 | grep -q "not yet implemented"; then
-  $hvi run data/scenes/default.toml --out "$out"
-else
-  # Until the simulator lands: the analysis chain on the bundled example traces.
-  ex=data/traces/example
-  $hvi analyze $ex/traces.csv --material al2024 --thickness 0.002 --out "$out/analysis"
-  $hvi pick $ex/traces.csv --method aic --out "$out/arrivals.csv"
-  $hvi locate --sensors $ex/sensors.csv --arrivals "$out/arrivals.csv" --speed auto --out "$out/location"
-fi
-echo "results in $out"
+build/release/bin/hvi run data/scenes/default.toml --out "$out"
+echo "results in $out: summary.json (location, error_m), image.png, analysis/"
