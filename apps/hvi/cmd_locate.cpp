@@ -5,7 +5,6 @@
 #include <cmath>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -13,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/hvi/commands.hpp"
+#include "apps/hvi/options.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/io.hpp"
@@ -38,23 +38,8 @@ struct LocateArgs {
   int threads = 0;
 };
 
-double parse_number(const std::string& text, const std::string& where) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used != text.size() || !std::isfinite(v)) throw std::invalid_argument(text);
-    return v;
-  } catch (const std::logic_error&) {
-    throw InputError(where, fmt::format("'{}' is not a finite number", text));
-  }
-}
-
 locate::Region parse_region(const std::string& text) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) v.push_back(parse_number(cell, "--region"));
-  if (v.size() != 4) throw InputError("--region", "expected YMIN,YMAX,ZMIN,ZMAX in metres");
+  const std::vector<double> v = parse_list(text, "--region", 4);
   if (!(v[1] > v[0]) || !(v[3] > v[2]))
     throw InputError("--region", "needs YMIN < YMAX and ZMIN < ZMAX");
   return {v[0], v[1], v[2], v[3]};

@@ -14,6 +14,7 @@
 
 #include "apps/hvi/analysis_output.hpp"
 #include "apps/hvi/commands.hpp"
+#include "apps/hvi/options.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/io.hpp"
@@ -87,7 +88,7 @@ int run_pipeline(const RunArgs& a) {
   if (a.speed.empty()) {
     if (sensors.size() < 5) loc.speed_m_s = scene.target.material.plate_speed_m_s();
   } else if (a.speed != "auto")
-    loc.speed_m_s = std::stod(a.speed);
+    loc.speed_m_s = parse_number(a.speed, "--speed");
   // The impact can be anywhere on the plate, not only inside the sensor array.
   loc.region = locate::Region{-0.5 * scene.target.size_y_m, 0.5 * scene.target.size_y_m,
                               -0.5 * scene.target.size_z_m, 0.5 * scene.target.size_z_m};
@@ -139,12 +140,8 @@ Runner add_run(CLI::App& app) {
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_flag("--no-scalograms", a->no_scalograms, "spectra only in the analysis");
   return [a] {
-    if (!a->speed.empty() && a->speed != "auto") {
-      char* end = nullptr;
-      const double v = std::strtod(a->speed.c_str(), &end);
-      if (end == a->speed.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0)
-        throw InputError("--speed", "expected a positive speed in m/s or 'auto'");
-    }
+    if (!a->speed.empty() && a->speed != "auto" && !(parse_number(a->speed, "--speed") > 0.0))
+      throw InputError("--speed", "expected a positive speed in m/s or 'auto'");
     return run_pipeline(*a);
   };
 }

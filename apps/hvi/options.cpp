@@ -7,26 +7,33 @@
 
 namespace hvi::app {
 
+double parse_number(const std::string& text, const std::string& option) {
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v))
+    throw InputError(option, "'" + text + "' is not a finite number");
+  return v;
+}
+
 std::vector<double> parse_list(const std::string& text, const std::string& option,
                                std::size_t count) {
+  const std::string expected =
+      "expected " + std::to_string(count) + " comma-separated finite numbers, got '" + text + "'";
   std::vector<double> values;
   std::size_t start = 0;
-  while (start <= text.size()) {
+  while (true) {
     const auto comma = text.find(',', start);
     const std::string cell =
         text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    double v = 0.0;
-    const auto [ptr, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-    if (cell.empty() || ec != std::errc() || ptr != cell.data() + cell.size() || !std::isfinite(v))
-      throw InputError(option, "expected " + std::to_string(count) +
-                                   " comma-separated finite numbers, got '" + text + "'");
-    values.push_back(v);
+    try {
+      values.push_back(parse_number(cell, option));
+    } catch (const InputError&) {
+      throw InputError(option, expected);
+    }
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
-  if (values.size() != count)
-    throw InputError(option, "expected " + std::to_string(count) +
-                                 " comma-separated finite numbers, got '" + text + "'");
+  if (values.size() != count) throw InputError(option, expected);
   return values;
 }
 

@@ -6,6 +6,8 @@
 
 namespace hvi::app {
 
+// A finite number, else InputError naming the option.
+double parse_number(const std::string& text, const std::string& option);
 // "a,b" -> (a, b); finite numbers, else InputError naming the option.
 std::pair<double, double> parse_pair(const std::string& text, const std::string& option);
 // "a,b,c,d" -> 4 numbers, likewise.
