@@ -2,6 +2,7 @@
 // the files of DESIGN.md.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -22,7 +23,9 @@ struct Result {
 };
 
 Result run(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() / "hvi_cli_test.err";
+  // One file per process: ctest runs the tests of this file side by side.
+  const fs::path err =
+      fs::temp_directory_path() / ("hvi_cli_test." + std::to_string(::getpid()) + ".err");
   const std::string cmd = std::string(HVI_EXE) + " " + args + " >/dev/null 2>" + err.string();
   const int status = std::system(cmd.c_str());
   Result r;
@@ -31,6 +34,8 @@ Result run(const std::string& args) {
   std::stringstream ss;
   ss << in.rdbuf();
   r.err = ss.str();
+  in.close();
+  fs::remove(err);
   return r;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "core/error.hpp"
 #include "sim/fe/solver.hpp"
@@ -25,7 +26,9 @@ using namespace hvi::sim;
 // are free): 2 mm sphere at 3 km/s, 30 degrees, on a 2 mm plate 24 x 24 mm
 // with an 8 x 8 mm SPH spot, 0.5 mm particles, 1 mm elements, 4 layers.
 Scene small_scene(const std::vector<std::string>& extra = {}) {
-  const auto path = std::filesystem::temp_directory_path() / "hvi_tie_test_scene.toml";
+  // One file per process: ctest runs the tests of this file side by side.
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("hvi_tie_test_scene." + std::to_string(::getpid()) + ".toml");
   {
     std::ofstream f(path);
     f << R"(name = "tie-small"
