@@ -42,6 +42,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "core/types.hpp"
+#include "sim/hole.hpp"
 #include "sim/scene.hpp"
 
 namespace hvi::sim {
@@ -131,18 +132,6 @@ class InterruptGuard {
   InterruptGuard& operator=(const InterruptGuard&) = delete;
   const std::atomic<bool>* flag() const;
   bool requested() const;
-};
-
-// Hole in the plate from the final SPH particles: cells of a (y, z) grid (two
-// spacings wide) over the modelled plate holding under a quarter of their
-// initial count of target particles still within the plate's thickness (one
-// spacing of tolerance), connected to the impact point, unfolded over the
-// symmetry planes; diameter of the disc of equal area (partly emptied cells
-// around the hole count by the fraction missing). Reported in summary.json.
-struct HoleEstimate {
-  bool perforated = false;
-  double area_m2 = 0.0;
-  double diameter_m = 0.0;
 };
 
 }  // namespace hvi::sim
