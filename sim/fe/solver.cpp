@@ -598,7 +598,8 @@ struct Solver::Impl {
   double t = 0, dt_last = 0;  // dt_last: the previous step (0 before the first)
   Energy last;                // energy at the start of the last step
   std::size_t nsteps = 0;
-  double work = 0, dissipated = 0, initial_energy = 0;
+  double work = 0, work_ahead = 0, dissipated = 0, initial_energy = 0;
+  std::vector<double> v_ext;  // scratch: v_{n-1/2} of the forced nodes
   bool sym_y = false, sym_z = false, sym_ymax = false;
   double mirror_y = 0, mirror_z = 0;
   bool absorbing = false;
@@ -670,10 +671,18 @@ template <bool Damped>
 void Solver::Impl::update(double dt, const std::vector<SparseForce>& ext) {
   const double h = 0.5 * (dt_last + dt);
   const bool first = dt_last == 0.0;
-  // External forces enter as negative internal force.
-  for (const auto& e : ext)
-    for (int d = 0; d < 3; ++d) a[d][e.node] -= e.f[static_cast<std::size_t>(d)];
-  double se = 0.0, ke = 0.0, diss = 0.0, w_step = 0.0;
+  // External forces enter as negative internal force. The forced nodes' old
+  // velocities are kept for the work (exact v_{n-1/2}: a velocity recomputed from
+  // v_{n+1/2} leaves round-off where it should be exactly zero at a ramp's start).
+  if (v_ext.size() < 3 * ext.size()) v_ext.resize(3 * ext.size());
+  for (std::size_t q = 0; q < ext.size(); ++q) {
+    const auto& e = ext[q];
+    for (int d = 0; d < 3; ++d) {
+      a[d][e.node] -= e.f[static_cast<std::size_t>(d)];
+      v_ext[3 * q + static_cast<std::size_t>(d)] = v[d][e.node];
+    }
+  }
+  double se = 0.0, ke = 0.0, diss = 0.0, w_step = 0.0, w_ahead = 0.0;
   const std::size_t N = n_nodes;
   double* __restrict ux = u[0].data();
   double* __restrict uy = u[1].data();
@@ -715,20 +724,29 @@ void Solver::Impl::update(double dt, const std::vector<SparseForce>& ext) {
     uz[n] += dt * nz;
   }
   // Strain energy: 1/2 u.K u with the external part taken back out of a.
-  for (const auto& e : ext) {
+  for (std::size_t q = 0; q < ext.size(); ++q) {
+    const auto& e = ext[q];
     const std::size_t n = e.node;
     for (int d = 0; d < 3; ++d) {
       const double f = e.f[static_cast<std::size_t>(d)];
       se += (u[d][n] - dt * v[d][n]) * f;  // u_n
-      // Work over the step around t_n: F_n . (v_{n-1/2} + v_{n+1/2}) / 2 * h.
+      // Work of the kick at t_n: F_n . (v_{n-1/2} + v_{n+1/2}) / 2 * h. Its second
+      // half, F_n . v_{n+1/2} h / 2, belongs to the interval [t_n, t_{n+1}]: the energy
+      // at t_n (kinetic 1/2 m v_{n-1/2}.v_{n+1/2} + strain) has exactly
+      //   E_{n+1} - E_n = dt v_{n+1/2} . (F_n + F_{n+1}) / 2
+      // (constant dt), so the work reported with it leaves that half out until
+      // the next step; otherwise the balance is off by F_n . v_{n+1/2} h / 2
+      // while a force acts (100 % at the first step of a ramp).
       const double vnew = v[d][n];
-      const double vold = vnew + h * (a[d][n] * im[d][n]);  // undamped estimate is fine: sparse
-      w_step += f * 0.5 * (vold + vnew) * h;
+      const double vold = v_ext[3 * q + static_cast<std::size_t>(d)];
+      w_step += f * 0.5 * vold * h;
+      w_ahead += f * 0.5 * vnew * h;
     }
   }
   last.kinetic_j = 0.5 * ke;
   last.strain_j = 0.5 * se;
-  work += w_step;
+  work += work_ahead + w_step;  // [t_{n-1}, t_n]: both halves
+  work_ahead = w_ahead;
   dissipated += diss;
   last.external_work_j = this->work;
   last.dissipated_j = dissipated;
@@ -792,11 +810,16 @@ Solver::Solver(const Scene& scene, Options options) : impl_(std::make_unique<Imp
     auto snap = [](double v, double lo, double hh, int n) {
       return std::clamp(static_cast<int>(std::lround((v - lo) / hh)), 0, n);
     };
-    const double in = std::max(0.0, s.opt.hole_inset_m);
-    g.hole_j0 = snap(scene.impact.y_m - 0.5 * ry + in, ylo, g.hy, g.ny);
-    g.hole_j1 = snap(scene.impact.y_m + 0.5 * ry - in, ylo, g.hy, g.ny);
-    g.hole_k0 = snap(scene.impact.z_m - 0.5 * rz + in, zlo, g.hz, g.nz);
-    g.hole_k1 = snap(scene.impact.z_m + 0.5 * rz - in, zlo, g.hz, g.nz);
+    // The inset applies only where the SPH region ends inside the plate (a tied
+    // edge): a region edge on or beyond the plate's edge or a symmetry plane is no
+    // interface, and the hole stays open to it (no FE strip over untied SPH).
+    const double in = std::max(0.0, s.opt.hole_inset_m), tol = 1e-9 * h;
+    const double ya = scene.impact.y_m - 0.5 * ry, yb = scene.impact.y_m + 0.5 * ry;
+    const double za = scene.impact.z_m - 0.5 * rz, zb = scene.impact.z_m + 0.5 * rz;
+    g.hole_j0 = ya <= ylo + tol ? 0 : snap(ya + in, ylo, g.hy, g.ny);
+    g.hole_j1 = yb >= yhi - tol ? g.ny : snap(yb - in, ylo, g.hy, g.ny);
+    g.hole_k0 = za <= zlo + tol ? 0 : snap(za + in, zlo, g.hz, g.nz);
+    g.hole_k1 = zb >= zhi - tol ? g.nz : snap(zb - in, zlo, g.hz, g.nz);
     if (g.hole_j1 <= g.hole_j0) g.hole_j1 = std::min(g.ny, g.hole_j0 + 1);
     if (g.hole_k1 <= g.hole_k0) g.hole_k1 = std::min(g.nz, g.hole_k0 + 1);
     if (g.hole_j0 == 0 && g.hole_j1 == g.ny && g.hole_k0 == 0 && g.hole_k1 == g.nz)
@@ -901,9 +924,14 @@ Solver::Solver(const Scene& scene, Options options) : impl_(std::make_unique<Imp
           return A * sv * sv;
         };
       } else if (fp.shape == "step-release") {
+        // Scene contract (sim/scene.hpp): linear ramp to A over rise_s, then a linear
+        // release to 0 between rise_s and duration_s.
+        if (!(rise >= 0.0 && rise < T))
+          throw InputError("force.rise_s", "expected 0 <= rise_s < duration_s for step-release");
         s.history = [A, T, rise](double tt) {
           if (tt < 0.0 || tt >= T) return 0.0;
-          return rise > 0.0 ? A * std::min(tt / rise, 1.0) : A;
+          if (tt < rise) return A * tt / rise;
+          return A * (T - tt) / (T - rise);
         };
       } else {
         throw InputError("force.shape", "expected hann or step-release, got '" + fp.shape + "'");

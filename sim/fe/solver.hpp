@@ -130,9 +130,12 @@ struct GaugeHandle {
 struct Energy {
   double kinetic_j = 0.0;
   double strain_j = 0.0;
-  double external_work_j = 0.0;  // by the force pulse and the coupling forces
-  double dissipated_j = 0.0;     // by the absorbing layer
-  double total_j = 0.0;          // kinetic + strain
+  // By the force pulse and the coupling forces up to t_n (the part of the kick at
+  // t_n that acts over [t_n, t_{n+1}] is left for the next step, so that
+  // kinetic + strain + dissipated - external_work is conserved exactly).
+  double external_work_j = 0.0;
+  double dissipated_j = 0.0;  // by the absorbing layer
+  double total_j = 0.0;       // kinetic + strain
 };
 
 // 24x24 stiffness of one brick hx x hy x hz (node n = 4a + 2b + c for corner

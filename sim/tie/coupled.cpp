@@ -116,12 +116,18 @@ void Coupled::advance(double dt) {
   }
   const double h = 0.5 * (last_dt_ + dt);  // the FE's kick length at t_n
   fe_.advance(dt);
-  double w = 0.0;
+  // The FE's own quadrature of this kick's work, split as the FE splits it: the half
+  // with v_{n+1/2} belongs to [t_n, t_{n+1}] and is booked at the next step.
+  double w = 0.0, ahead = 0.0;
   for (std::size_t s = 0; s < nodes_.size(); ++s) {
     const auto vn = fe_.velocity(nodes_[s]);
-    for (std::size_t d = 0; d < 3; ++d) w += node_f_[s][d] * 0.5 * (v_old[s][d] + vn[d]) * h;
+    for (std::size_t d = 0; d < 3; ++d) {
+      w += node_f_[s][d] * 0.5 * v_old[s][d] * h;
+      ahead += node_f_[s][d] * 0.5 * vn[d] * h;
+    }
   }
-  coupling_work_ += w;
+  coupling_work_ += coupling_ahead_ + w;
+  coupling_ahead_ = ahead;
   for (std::size_t k = 0; k < nb; ++k) {
     const Bond& b = bonds_[k];
     double x[3] = {b.x0[0], b.x0[1], b.x0[2]}, v[3] = {0.0, 0.0, 0.0};
@@ -181,7 +187,7 @@ Energy Coupled::energy() const {
   const auto fe = fe_.energy();
   e.fe_j = fe.total_j + fe.dissipated_j;
   e.coupling_work_j = coupling_work_;
-  e.pulse_work_j = fe.external_work_j - coupling_work_;
+  e.pulse_work_j = fe.external_work_j - e.coupling_work_j;
   e.total_j = e.sph_kinetic_free_j + e.sph_internal_j + e.fe_j - e.pulse_work_j;
   e.scale_j = e.sph_kinetic_free_j + std::abs(e.sph_internal_j) + e.fe_j;
   return e;

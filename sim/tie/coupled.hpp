@@ -85,6 +85,7 @@ class Coupled {
   std::vector<Bond> bonds_;         // one per driven particle, in driven order
   std::vector<char> is_driven_;     // per SPH particle
   double coupling_work_ = 0.0;
+  double coupling_ahead_ = 0.0;  // part of coupling_work_ acting after the FE's energy time
   double last_dt_ = 0.0;
   std::size_t steps_ = 0;
   // Scratch.

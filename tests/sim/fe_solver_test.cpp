@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/material.hpp"
 #include "sim/fe/solver.hpp"
+#include "sim/simulate.hpp"
 
 namespace {
 
@@ -118,6 +119,68 @@ TEST(FeSolver, ConservesEnergyAndMomentum) {
   EXPECT_LT(s.energy_error(), 0.005);
   EXPECT_NEAR(px, impulse, 1e-12 * impulse);
   EXPECT_LT(std::abs(py) + std::abs(pz), 1e-12 * impulse);
+}
+
+// The energy balance holds at every step while a force acts, not only after:
+// the work booked with the energy at t_n is the work up to t_n. An FE-only
+// force-pulse scene through simulate() (as pencil-lead-break.toml) reports a
+// small energy_error (it reported 1.0 when the work ran half a kick ahead of
+// the energy).
+TEST(FeSolver, ForcePulseEnergyBalanceClosesWhileTheForceActs) {
+  for (const char* shape : {"step-release", "hann"}) {
+    Scene sc = plate(40e-3, 40e-3, 2e-3, 1e-3);
+    sc.force.enabled = true;
+    sc.force.amplitude_n = 1.0;
+    sc.force.shape = shape;
+    sc.force.rise_s = 2e-6;
+    sc.force.duration_s = 2.5e-6;
+    sc.impact.y_m = 4.3e-3;
+    sc.impact.z_m = -2.7e-3;
+    sc.time.end_s = 6e-6;
+    sc.sensors.push_back({"P1", 0.0, 0.012});
+    Solver s(sc);
+    const double dt = s.stable_dt();
+    double worst = 0.0;
+    while (s.time() < 4e-6) {
+      s.advance(dt);
+      worst = std::max(worst, s.energy_error());
+    }
+    hvi::sim::SimulateOptions o;
+    o.progress = false;
+    const auto r = hvi::sim::simulate(sc, o);
+    std::printf("%s: worst per-step energy error %.2e, simulate energy_error %.2e\n", shape, worst,
+                r.energy_error);
+    EXPECT_LT(worst, 1e-9) << shape;  // constant dt: exact to round-off
+    // simulate() shortens its last step to land on end_s; after a change of dt the
+    // leapfrog energy at t_n (1/2 m v_{n-1/2}.v_{n+1/2}) is off by a transient
+    // of a few 1e-3 (measured 2.8e-3, 1.2e-3) that is not a drift: it decays within
+    // two equal steps. Before the fix this was 1.0.
+    EXPECT_LT(r.energy_error, 5e-3) << shape;
+    EXPECT_EQ(r.particles, 0u);
+  }
+}
+
+// The step-release pulse of the scene contract: ramp over rise_s, linear
+// release to zero at duration_s. Its impulse is A duration / 2.
+TEST(FeSolver, StepReleasePulseRampsAndReleasesLinearly) {
+  Scene sc = plate(20e-3, 20e-3, 2e-3, 1e-3);
+  sc.force.enabled = true;
+  sc.force.amplitude_n = 2.0;
+  sc.force.shape = "step-release";
+  sc.force.rise_s = 2e-6;
+  sc.force.duration_s = 2.5e-6;
+  Solver s(sc);
+  const double dt = 1e-8;  // below the stable step
+  ASSERT_LT(dt, s.stable_dt());
+  while (s.time() < 3e-6) s.advance(dt);
+  double px = 0.0;
+  const auto& g = s.grid();
+  for (std::size_t n = 0; n < g.node_count(); ++n) px += s.mass(n) * s.velocity(n)[0];
+  // The kicks sample F at t_n = n dt: a trapezoid rule, exact for a piecewise linear F
+  // whose kinks fall on the samples (2.0 and 2.5 us do).
+  EXPECT_NEAR(px, 0.5 * 2.0 * 2.5e-6, 1e-9 * 2.5e-6);
+  sc.force.rise_s = 3e-6;
+  EXPECT_THROW(Solver{sc}, hvi::InputError);
 }
 
 // A half (quarter) model with symmetry planes gives the full model's strains

@@ -12,15 +12,19 @@
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "core/material.hpp"
 #include "sim/fe/solver.hpp"
 #include "sim/scene.hpp"
 #include "sim/simulate.hpp"
 #include "sim/sph/solver.hpp"
 #include "sim/tie/coupled.hpp"
+#include "tests/sim/tie_bar.hpp"
 
 namespace {
 
 using namespace hvi::sim;
+using hvi::sim::tie_test::BarResult;
+using hvi::sim::tie_test::plane_pulse_bar;
 
 // A small oblique impact (no symmetry plane, so all three momentum components
 // are free): 2 mm sphere at 3 km/s, 30 degrees, on a 2 mm plate 24 x 24 mm
@@ -148,6 +152,35 @@ TEST(Tie, CoupledImpactRunIsStableAndTheWaveReachesTheFeSensors) {
     EXPECT_GT(peak, 1e-6) << q.id;
     EXPECT_LT(peak, 0.05) << q.id;
   }
+}
+
+// Issue 5: "a wave crossing the interface reflects less than 5 % of its
+// amplitude". Measured here (4 particle layers, 0.5 mm particles and elements,
+// 3 x 2 mm bar): 24.5 % -- NOT met. docs/tie.md has the diagnosis: the SPH strip
+// is ~20 % slower than the FE strip at 4 layers (SPH free-surface kernel
+// deficiency), and the SPH solver's predicted state moves the driven band with
+// v + dt/2 a (its own kick) instead of the imposed velocity, which costs the
+// transmission (0.855 instead of 0.93) and the energy balance (12 % instead of
+// 1.5 %). The test pins what holds today, with bounds just above the measured
+// values so that any regression (or the SPH fix) shows: the reflection, the
+// transmission, momentum conserved to round-off across both interfaces, and the
+// scheme (one step of min(SPH, FE) stable steps, no subcycling) stable over the
+// ~700 steps with the coupled energy bounded.
+TEST(Tie, PlanePulseThroughATiedBarReflectionTransmissionAndStability) {
+  const BarResult b = plane_pulse_bar(0.5e-3, 0.5e-3, 3e-3, 2e-3);
+  std::printf(
+      "tie bar: %zu steps, incident %.4f m/s, before the reflection %.3f %%, reflected %.2f %%, "
+      "transmitted %.3f, SPH delay %.3f us, max |dP| %.1e of sum m|v|, max |dE|/E %.2e\n",
+      b.steps, b.incident, 100 * b.early / b.incident, 100 * b.reflected / b.incident,
+      b.transmitted, b.delay_s * 1e6, b.dp_rel, b.de_rel);
+  EXPECT_DOUBLE_EQ(b.dt_ratio, 1.0);          // the scheme: the smaller of the two steps
+  EXPECT_LT(b.early / b.incident, 2e-3);      // causality: nothing before the reflection
+  EXPECT_GT(b.reflected / b.incident, 0.01);  // the measurement sees the interface
+  EXPECT_LT(b.reflected / b.incident, 0.28);  // measured 24.5 % (the issue asks 5 %)
+  EXPECT_GT(b.transmitted, 0.75);             // measured 0.855
+  EXPECT_GT(b.delay_s, 0.0);                  // the SPH strip is the slower one
+  EXPECT_LT(b.dp_rel, 1e-12);
+  EXPECT_LT(b.de_rel, 0.15);  // measured 0.118 (1.5e-2 with the SPH predictor fix)
 }
 
 }  // namespace
