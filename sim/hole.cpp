@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <utility>
 #include <vector>
 
 #include "sim/sph/solver.hpp"
@@ -100,6 +103,119 @@ HoleEstimate estimate_hole(const Scene& s, const sph::Solver& sph) {
   const double mult = (s.physics.symmetry_y ? 2.0 : 1.0) * (s.physics.symmetry_z ? 2.0 : 1.0);
   h.perforated = true;
   h.area_m2 = area_cells * c * c * mult;
+  h.diameter_m = 2.0 * std::sqrt(h.area_m2 / kPi);
+  return h;
+}
+
+HoleEstimate estimate_through_opening(const Scene& s, const sph::Solver& sph,
+                                      double link_spacings) {
+  const auto& p = sph.particles();
+  const double dx = sph.spacing(), link = link_spacings * dx;
+  std::vector<std::size_t> t;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.material[i] == 1) t.push_back(i);
+  HoleEstimate h;
+  if (t.empty()) return h;
+  // Connected components over a hash grid of cells `link` wide (union-find).
+  double lo[3] = {1e300, 1e300, 1e300};
+  for (auto i : t) {
+    lo[0] = std::min(lo[0], p.x[i]);
+    lo[1] = std::min(lo[1], p.y[i]);
+    lo[2] = std::min(lo[2], p.z[i]);
+  }
+  const std::size_t n = t.size();
+  std::vector<std::int64_t> ck(3 * n);
+  std::vector<std::pair<std::uint64_t, std::size_t>> keys(n);
+  auto key = [](std::int64_t a, std::int64_t b, std::int64_t c) {
+    return static_cast<std::uint64_t>(a & 0x1fffff) |
+           (static_cast<std::uint64_t>(b & 0x1fffff) << 21) |
+           (static_cast<std::uint64_t>(c & 0x1fffff) << 42);
+  };
+  for (std::size_t q = 0; q < n; ++q) {
+    const auto i = t[q];
+    const double xyz[3] = {p.x[i], p.y[i], p.z[i]};
+    for (int a = 0; a < 3; ++a)
+      ck[3 * q + a] = static_cast<std::int64_t>(std::floor((xyz[a] - lo[a]) / link));
+    keys[q] = {key(ck[3 * q], ck[3 * q + 1], ck[3 * q + 2]), q};
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<std::size_t> parent(n);
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  auto find = [&](std::size_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for (std::size_t q = 0; q < n; ++q) {
+    const auto i = t[q];
+    for (int a = -1; a <= 1; ++a)
+      for (int b = -1; b <= 1; ++b)
+        for (int c = -1; c <= 1; ++c) {
+          const std::int64_t A = ck[3 * q] + a, B = ck[3 * q + 1] + b, C = ck[3 * q + 2] + c;
+          if (A < 0 || B < 0 || C < 0) continue;
+          const auto k = key(A, B, C);
+          auto it = std::lower_bound(keys.begin(), keys.end(), std::make_pair(k, std::size_t{0}));
+          for (; it != keys.end() && it->first == k; ++it) {
+            const auto j = t[it->second];
+            const double d2 = (p.x[i] - p.x[j]) * (p.x[i] - p.x[j]) +
+                              (p.y[i] - p.y[j]) * (p.y[i] - p.y[j]) +
+                              (p.z[i] - p.z[j]) * (p.z[i] - p.z[j]);
+            if (d2 < link * link) parent[find(q)] = find(it->second);
+          }
+        }
+  }
+  // The plate: the component of the particle that started farthest from the
+  // impact point.
+  std::size_t far = 0;
+  double best = -1.0;
+  for (std::size_t q = 0; q < n; ++q) {
+    const auto i = t[q];
+    const double r = std::hypot(p.y0[i] - s.impact.y_m, p.z0[i] - s.impact.z_m);
+    if (r > best) best = r, far = q;
+  }
+  const std::size_t plate = find(far);
+  // Projection on cells of one spacing, origin at the impact point (the
+  // symmetry planes fold the model onto y, z >= impact).
+  const auto& r = s.resolution;
+  const double y_lo = s.physics.symmetry_y ? s.impact.y_m : s.impact.y_m - 0.5 * r.sph_region_y_m;
+  const double z_lo = s.physics.symmetry_z ? s.impact.z_m : s.impact.z_m - 0.5 * r.sph_region_z_m;
+  const double y_hi = s.impact.y_m + 0.5 * r.sph_region_y_m;
+  const double z_hi = s.impact.z_m + 0.5 * r.sph_region_z_m;
+  const int ny = std::max(1, static_cast<int>(std::ceil((y_hi - y_lo) / dx)));
+  const int nz = std::max(1, static_cast<int>(std::ceil((z_hi - z_lo) / dx)));
+  std::vector<char> covered(static_cast<std::size_t>(ny) * nz, 0);
+  for (std::size_t q = 0; q < n; ++q) {
+    if (find(q) != plate) continue;
+    const auto i = t[q];
+    const int j = static_cast<int>(std::floor((p.y[i] - y_lo) / dx));
+    const int k = static_cast<int>(std::floor((p.z[i] - z_lo) / dx));
+    if (j >= 0 && j < ny && k >= 0 && k < nz) covered[static_cast<std::size_t>(j) * nz + k] = 1;
+  }
+  const int j0 = s.physics.symmetry_y ? 0 : static_cast<int>((s.impact.y_m - y_lo) / dx);
+  const int k0 = s.physics.symmetry_z ? 0 : static_cast<int>((s.impact.z_m - z_lo) / dx);
+  const long seed = static_cast<long>(std::clamp(j0, 0, ny - 1)) * nz + std::clamp(k0, 0, nz - 1);
+  if (covered[seed]) return h;
+  std::vector<char> in(covered.size(), 0);
+  std::vector<long> stack{seed};
+  in[seed] = 1;
+  long cells = 0;
+  while (!stack.empty()) {
+    const long q = stack.back();
+    stack.pop_back();
+    ++cells;
+    const int j = static_cast<int>(q / nz), k = static_cast<int>(q % nz);
+    const int nb[4][2] = {{j - 1, k}, {j + 1, k}, {j, k - 1}, {j, k + 1}};
+    for (const auto& b : nb) {
+      if (b[0] < 0 || b[0] >= ny || b[1] < 0 || b[1] >= nz) continue;
+      const long w = static_cast<long>(b[0]) * nz + b[1];
+      if (!in[w] && !covered[w]) {
+        in[w] = 1;
+        stack.push_back(w);
+      }
+    }
+  }
+  const double mult = (s.physics.symmetry_y ? 2.0 : 1.0) * (s.physics.symmetry_z ? 2.0 : 1.0);
+  h.perforated = true;
+  h.area_m2 = static_cast<double>(cells) * dx * dx * mult;
   h.diameter_m = 2.0 * std::sqrt(h.area_m2 / kPi);
   return h;
 }

@@ -24,4 +24,15 @@ struct HoleEstimate {
 
 HoleEstimate estimate_hole(const Scene& scene, const sph::Solver& sph);
 
+// The through-opening, a second measure for the accuracy study
+// (docs/sph-accuracy.md): the target particles still joined to the plate (the
+// connected component, links shorter than link_spacings * dx, of the
+// particle farthest from the impact point) are projected on the (y, z) plane
+// (cells of one spacing); the opening is the empty region connected to the
+// impact point, unfolded over the symmetry planes. Lips and petals bent out of
+// the plane but attached count as plate wherever they are; detached debris
+// does not. perforated is false when the impact point's cell is covered.
+HoleEstimate estimate_through_opening(const Scene& scene, const sph::Solver& sph,
+                                      double link_spacings = 1.6);
+
 }  // namespace hvi::sim

@@ -3,9 +3,22 @@
 // 2.1 (iii)): a particle fails when the largest eigenvalue of its full stress
 // sigma = -p I + s (tension positive) exceeds the material's failure stress
 // (185 MPa for the Al 1100 projectile, 400 MPa for the Al 2024 target). Failure
-// is permanent (damage 0 -> 1). A failed particle "can endure compression only":
-// the solver zeroes its deviatoric stress and clips its pressure at p >= 0, so
-// it carries no tension and no shear. NoFailure evaluates nothing.
+// is permanent (damage 0 -> 1). NoFailure evaluates nothing.
+//
+// What a failed particle still carries (docs/sph-accuracy.md has the study):
+// - crack (FailureResponse::crack): the first failure opens a
+//   crack normal to the principal direction that failed. An open crack
+//   (tensile normal stress across it) carries no traction: the normal and the
+//   shear tractions on the crack plane are removed, the stresses along the
+//   crack plane remain. A closed crack carries compression and shear. A second
+//   failure (the remaining stress exceeds the failure stress in another
+//   direction) is bulk failure. This is the directional post-failure response
+//   of hydrocodes (Autodyn "principal stress, directional"); it matters for
+//   a plate, where the back-face release fails a wide ring by spall (the crack
+//   normal is the plate normal) while the plate around it still carries its
+//   in-plane (membrane) stresses.
+// - bulk (FailureResponse::bulk, the default): "can endure compression only" in every
+//   direction at once: deviatoric stress zeroed, pressure clipped at p >= 0.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -15,6 +28,8 @@
 #include "sim/models/tensor.hpp"
 
 namespace hvi::sim::models {
+
+enum class FailureResponse { crack, bulk };
 
 // Eigenvalues of a symmetric 3x3 tensor in descending order (closed form:
 // trigonometric solution of the characteristic cubic; accuracy ~1e-14 of the
@@ -41,6 +56,60 @@ inline std::array<double, 3> principal_stresses(const Sym6& a) {
 
 inline double max_principal_stress(const Sym6& a) {
   return principal_stresses(a)[0];
+}
+
+// Unit eigenvector of the largest principal stress: a column of
+// (A - e2 I)(A - e3 I) = (e1 - e2)(e1 - e3) v1 v1^T; near a double root e1 = e2
+// any vector of their plane will do, a column of (A - e3 I). Isotropic: x.
+inline std::array<double, 3> max_principal_direction(const Sym6& a) {
+  const auto e = principal_stresses(a);
+  auto m3 = [&](double l) {
+    return std::array<std::array<double, 3>, 3>{
+        {{a[XX] - l, a[XY], a[XZ]}, {a[XY], a[YY] - l, a[YZ]}, {a[XZ], a[YZ], a[ZZ] - l}}};
+  };
+  const auto b = m3(e[1]), c = m3(e[2]);
+  std::array<std::array<double, 3>, 3> pr{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) pr[i][j] += b[i][k] * c[k][j];
+  auto best_column = [](const std::array<std::array<double, 3>, 3>& m, double& norm) {
+    int jb = 0;
+    norm = -1.0;
+    for (int j = 0; j < 3; ++j) {
+      const double q = m[0][j] * m[0][j] + m[1][j] * m[1][j] + m[2][j] * m[2][j];
+      if (q > norm) norm = q, jb = j;
+    }
+    norm = std::sqrt(norm);
+    return std::array<double, 3>{m[0][jb], m[1][jb], m[2][jb]};
+  };
+  double nrm = 0.0;
+  auto v = best_column(pr, nrm);
+  const double scale = std::abs(e[0]) + std::abs(e[2]);
+  if (!(nrm > 1e-12 * scale * scale)) v = best_column(c, nrm);
+  if (!(nrm > 1e-300)) return {1.0, 0.0, 0.0};
+  return {v[0] / nrm, v[1] / nrm, v[2] / nrm};
+}
+
+// The stress a crack of unit normal n lets through: with traction t = sigma n,
+// sigma_nn = n.t and shear traction tau = t - sigma_nn n, an open crack
+// (sigma_nn > 0) carries sigma - (n tau^T + tau n^T) - sigma_nn n n^T (no
+// traction on its faces, the in-plane stresses unchanged); a closed crack
+// carries sigma.
+inline Sym6 through_crack(const Sym6& a, const std::array<double, 3>& n) {
+  const double t0 = a[XX] * n[0] + a[XY] * n[1] + a[XZ] * n[2];
+  const double t1 = a[XY] * n[0] + a[YY] * n[1] + a[YZ] * n[2];
+  const double t2 = a[XZ] * n[0] + a[YZ] * n[1] + a[ZZ] * n[2];
+  const double snn = t0 * n[0] + t1 * n[1] + t2 * n[2];
+  if (snn <= 0.0) return a;
+  const double u0 = t0 - snn * n[0], u1 = t1 - snn * n[1], u2 = t2 - snn * n[2];
+  Sym6 r = a;
+  r[XX] -= 2.0 * n[0] * u0 + snn * n[0] * n[0];
+  r[YY] -= 2.0 * n[1] * u1 + snn * n[1] * n[1];
+  r[ZZ] -= 2.0 * n[2] * u2 + snn * n[2] * n[2];
+  r[XY] -= n[0] * u1 + u0 * n[1] + snn * n[0] * n[1];
+  r[XZ] -= n[0] * u2 + u0 * n[2] + snn * n[0] * n[2];
+  r[YZ] -= n[1] * u2 + u1 * n[2] + snn * n[1] * n[2];
+  return r;
 }
 
 struct PrincipalStressFailure {

@@ -243,7 +243,12 @@ class Solver::Impl {
 
   // State.
   Particles P;
-  std::vector<double> y_hard;                  // work-hardened yield factor
+  std::vector<double> y_hard;  // work-hardened yield factor
+  // Failure state: 0 intact, 1 cracked (normal in crack_n, 3 per particle),
+  // 2 bulk failure (models/failure.hpp).
+  std::vector<std::uint8_t> fmode;
+  std::vector<double> crack_n;
+  bool crack_response = true;
   std::vector<double> ax, ay_, az_, drho, de;  // rates
   std::array<std::vector<double>, 6> sdot;
   std::vector<double> xs_x, xs_y, xs_z;  // XSPH velocity correction
@@ -291,6 +296,22 @@ class Solver::Impl {
   void add_particle(double x, double y, double z, double vx, double vy, double vz, int mat);
 
   // --- step pieces
+  std::array<double, 3> crack_direction(std::size_t i) const {
+    return {crack_n[3 * i], crack_n[3 * i + 1], crack_n[3 * i + 2]};
+  }
+  // The crack turns with the material: dn/dt = W n, W the spin of the last
+  // velocity gradient, then renormalised.
+  void rotate_crack(std::size_t i, double dt) {
+    const double* g = &L[9 * i];
+    double* n = &crack_n[3 * i];
+    double r[3];
+    for (int a = 0; a < 3; ++a) {
+      r[a] = n[a];
+      for (int c = 0; c < 3; ++c) r[a] += dt * 0.5 * (g[3 * a + c] - g[3 * c + a]) * n[c];
+    }
+    const double inv = 1.0 / std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+    for (int a = 0; a < 3; ++a) n[a] = r[a] * inv;
+  }
   template <class M>
   void predict(const M& m, double half);
   template <class M>
@@ -523,6 +544,9 @@ Solver::Impl::Impl(const Scene& sc, const SolverOptions& options)
                 : std::clamp(static_cast<int>(P.size() / 8000), 1, omp_get_max_threads());
   const std::size_t n = P.size();
   y_hard.assign(n, 0.0);
+  fmode.assign(n, 0);
+  crack_n.assign(3 * n, 0.0);
+  crack_response = opt.failure_response == models::FailureResponse::crack;
   std::visit(
       [&](const auto& m) {
         using Str = typename std::decay_t<decltype(m)>::strength_type;
@@ -775,7 +799,7 @@ void Solver::Impl::predict(const M& m, double half) {
     prho[i] = rho;
     const auto st = models::evaluate(m.eos[mat], rho, e);
     double p = st.p;
-    const bool failed = P.damage[i] > 0.0;
+    const bool bulk = fmode[i] == 2;
     double c2 = st.c2;
     Sym6 sig{};
     if constexpr (kStr) {
@@ -783,18 +807,22 @@ void Solver::Impl::predict(const M& m, double half) {
       for (int k = 0; k < 6; ++k) s[k] = P.s[k][i] + half * sdot[k][i];
       const double temp = T0[mat] + e / cv[mat];
       const auto gy = strength_of(m.str[mat], p, rho / m.eos[mat].rho0, temp, y_hard[i]);
-      if (failed) {
+      if (bulk) {
         s = Sym6{};
       } else {
         models::radial_return(s, gy.Y, gy.G);
       }
-      pG[i] = failed ? 0.0 : gy.G;
+      pG[i] = bulk ? 0.0 : gy.G;
       c2 += 4.0 * pG[i] / (3.0 * rho);
-      for (int k = 0; k < 6; ++k) pS[k][i] = s[k];
       sig = s;
     }
-    if (failed) p = std::max(p, 0.0);
+    if (bulk) p = std::max(p, 0.0);
     sig[XX] -= p, sig[YY] -= p, sig[ZZ] -= p;
+    if constexpr (kStr) {
+      if (fmode[i] == 1) sig = models::through_crack(sig, crack_direction(i));
+      const double q = models::trace(sig) / 3.0;
+      for (int k = 0; k < 6; ++k) pS[k][i] = sig[k] - (k < 3 ? q : 0.0);
+    }
     pc[i] = std::sqrt(c2);
     if constexpr (kStr) {
       for (int k = 0; k < 6; ++k) psig[k][i] = sig[k];
@@ -861,11 +889,10 @@ void Solver::Impl::finish(const M& m, double half) {
     double p = st.p;
     const double temp = T0[mat] + e / cv[mat];
     P.temperature[i] = temp;
-    bool failed = P.damage[i] > 0.0;
     Sym6 s{};
     if constexpr (kStr) {
       for (int k = 0; k < 6; ++k) s[k] = P.s[k][i] + half * sdot[k][i];
-      if (!failed) {
+      if (fmode[i] != 2) {
         const auto gy = strength_of(m.str[mat], p, rho / m.eos[mat].rho0, temp, y_hard[i]);
         const double dep = models::radial_return(s, gy.Y, gy.G);
         if (dep > 0.0) {
@@ -875,16 +902,33 @@ void Solver::Impl::finish(const M& m, double half) {
       }
     }
     if constexpr (kFail) {
-      if (!failed) {
+      if (fmode[i] != 2) {
         Sym6 sig = s;
         sig[XX] -= p, sig[YY] -= p, sig[ZZ] -= p;
+        if (fmode[i] == 1) {
+          rotate_crack(i, 2.0 * half);
+          sig = models::through_crack(sig, crack_direction(i));
+        }
         if (models::fails(m.fail[mat], sig)) {
-          failed = true;
           P.damage[i] = 1.0;
+          // A fluid (no strength model) carries an isotropic stress only: a
+          // crack in it is bulk failure.
+          if (kStr && crack_response && fmode[i] == 0) {
+            fmode[i] = 1;
+            const auto nv = models::max_principal_direction(sig);
+            for (int k = 0; k < 3; ++k) crack_n[3 * i + k] = nv[k];
+            sig = models::through_crack(sig, nv);
+          } else {
+            fmode[i] = 2;
+          }
+        }
+        if (fmode[i] == 1) {
+          p = -models::trace(sig) / 3.0;
+          for (int k = 0; k < 6; ++k) s[k] = sig[k] + (k < 3 ? p : 0.0);
         }
       }
     }
-    if (failed) {
+    if (fmode[i] == 2) {
       s = Sym6{};
       p = std::max(p, 0.0);
     }

@@ -41,6 +41,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/models/failure.hpp"
 #include "sim/scene.hpp"
 
 namespace hvi::sim::sph {
@@ -71,6 +72,12 @@ struct SolverOptions {
   // OpenMP threads for this solver (0: one per 8000 particles, at most
   // omp_get_max_threads(); small problems run faster on one thread).
   int threads = 0;
+  // What a particle that failed (physics.failure = principal_stress) still
+  // carries (sim/models/failure.hpp): bulk failure, compression only (default,
+  // the paper's "can endure compression only"), or a crack across the failed
+  // principal direction (Autodyn's directional failure). A scene without
+  // strength always has bulk failure. docs/sph-accuracy.md compares them.
+  models::FailureResponse failure_response = models::FailureResponse::bulk;
 };
 
 struct EnergyBudget {

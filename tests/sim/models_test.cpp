@@ -297,3 +297,39 @@ TEST(Failure, MaximumPrincipalTensileCriterion) {
   EXPECT_FALSE(m::fails(f, {-5e9, -5e9, -5e9, 0, 0, 0}));
   EXPECT_FALSE(m::fails(m::NoFailure{}, a));
 }
+
+TEST(Failure, PrincipalDirectionAndCrackTraction) {
+  double R[9];
+  rotation(0.5, -0.8, 1.3, R);
+  // Principal axes are the columns of R; the largest (450 MPa) is column 0.
+  const m::Sym6 a = rotate_diag(450e6, -300e6, 100e6, R);
+  const auto n = m::max_principal_direction(a);
+  const double dot = n[0] * R[0] + n[1] * R[3] + n[2] * R[6];
+  EXPECT_NEAR(std::abs(dot), 1.0, 1e-12);
+  // Double root at the top: any unit vector of the plane of columns 0 and 1.
+  const auto nd = m::max_principal_direction(rotate_diag(2e8, 2e8, -1e8, R));
+  const double out = nd[0] * R[2] + nd[1] * R[5] + nd[2] * R[8];
+  EXPECT_NEAR(nd[0] * nd[0] + nd[1] * nd[1] + nd[2] * nd[2], 1.0, 1e-12);
+  EXPECT_NEAR(out, 0.0, 1e-6);
+  // An open crack across n carries no traction on its faces; the stresses in
+  // its plane (here the two other principal values) are unchanged.
+  const m::Sym6 c = m::through_crack(a, n);
+  const double t[3] = {c[m::XX] * n[0] + c[m::XY] * n[1] + c[m::XZ] * n[2],
+                       c[m::XY] * n[0] + c[m::YY] * n[1] + c[m::YZ] * n[2],
+                       c[m::XZ] * n[0] + c[m::YZ] * n[1] + c[m::ZZ] * n[2]};
+  for (double ti : t) EXPECT_NEAR(ti, 0.0, 1e-4);
+  const auto e = m::principal_stresses(c);
+  EXPECT_NEAR(e[0], 100e6, 1e-3);
+  EXPECT_NEAR(e[1], 0.0, 1e-3);
+  EXPECT_NEAR(e[2], -300e6, 1e-3);
+  // Shear on a tilted open crack is removed too: uniaxial tension along x
+  // across a crack at 45 degrees leaves no traction on it.
+  const double r2 = std::sqrt(0.5);
+  const m::Sym6 u = m::through_crack({4e8, 0, 0, 0, 0, 0}, {r2, r2, 0.0});
+  EXPECT_NEAR(u[m::XX] * r2 + u[m::XY] * r2, 0.0, 1e-3);
+  EXPECT_NEAR(u[m::XY] * r2 + u[m::YY] * r2, 0.0, 1e-3);
+  // A closed crack (compression across it) carries the full stress.
+  const m::Sym6 comp{-4e8, 1e8, 0, 5e7, 0, 0};
+  const m::Sym6 cc = m::through_crack(comp, {1.0, 0.0, 0.0});
+  for (int k = 0; k < 6; ++k) EXPECT_DOUBLE_EQ(cc[k], comp[k]);
+}
