@@ -10,6 +10,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include <time.h>
+
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
@@ -28,6 +30,25 @@ namespace hvi::sim {
 
 namespace {
 
+// Process CPU time (all threads), s.
+double cpu_now() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Adds the CPU time of its scope to a counter.
+class CpuScope {
+ public:
+  explicit CpuScope(double& acc) : acc_(acc), t0_(cpu_now()) {}
+  ~CpuScope() { acc_ += cpu_now() - t0_; }
+  CpuScope(const CpuScope&) = delete;
+  CpuScope& operator=(const CpuScope&) = delete;
+
+ private:
+  double& acc_;
+  double t0_;
+};
 
 // ---------------------------------------------------------------------------
 // Symmetry: the modelled part keeps y >= impact.y (z >= impact.z).
@@ -91,13 +112,29 @@ struct Model {
     if (fe) dt = std::min(dt, fe->stable_dt());
     return dt;
   }
+  // CPU seconds spent in each solver's (or the tie stepper's) advance.
+  double sph_cpu_s = 0.0, fe_cpu_s = 0.0, coupled_cpu_s = 0.0;
   void advance(double dt) {
     if (tie) {
+      CpuScope c(coupled_cpu_s);
       tie->advance(dt);
       return;
     }
-    if (sph) sph->advance(dt);
-    if (fe) fe->advance(dt);
+    if (sph) {
+      CpuScope c(sph_cpu_s);
+      sph->advance(dt);
+    }
+    if (fe) {
+      CpuScope c(fe_cpu_s);
+      fe->advance(dt);
+    }
+  }
+  std::vector<std::string> solvers() const {
+    std::vector<std::string> v;
+    if (sph) v.emplace_back("sph");
+    if (fe) v.emplace_back("fe");
+    if (tie) v.emplace_back("tie");
+    return v;
   }
   std::size_t steps() const { return sph ? sph->steps() : fe->steps(); }
   double total_energy() const {
@@ -190,9 +227,14 @@ class Gauges {
  public:
   Gauges(const Scene& s, const Model& m) : scene_(s) {
     const double h = m.sph ? m.sph->smoothing_length() : 0.0;
+    // Tied runs: the band within 2h of the SPH region's edge is driven by the
+    // FE (its kinematics belong to the FE and its kernels are cut at the
+    // edge), so gauges there are sampled from the FE, which holds the band.
+    const double probe_margin = m.tie ? 2.0 * h : 0.0;
+    const double sensor_margin = m.tie ? 2.0 * h : h;
     for (const auto& p : s.probes) {
       ProbeSlot slot{p, map_to_model(s, p.y_m, p.z_m), Source::none, {}};
-      if (m.sph && inside_sph_region(s, slot.at.y, slot.at.z, 0.0) &&
+      if (m.sph && inside_sph_region(s, slot.at.y, slot.at.z, probe_margin) &&
           m.sph->sample(p.x_m, slot.at.y, slot.at.z).valid) {
         slot.source = Source::sph;
       } else if (m.fe) {
@@ -205,7 +247,7 @@ class Gauges {
     }
     for (const auto& q : s.sensors) {
       SensorSlot slot{q, map_to_model(s, q.y_m, q.z_m), Source::none, {}, {}};
-      if (m.sph && inside_sph_region(s, slot.at.y, slot.at.z, h) &&
+      if (m.sph && inside_sph_region(s, slot.at.y, slot.at.z, sensor_margin) &&
           m.sph->sample(top_x(m), slot.at.y, slot.at.z).valid &&
           m.sph->sample(bottom_x(m), slot.at.y, slot.at.z).valid) {
         slot.source = Source::sph;
@@ -461,6 +503,7 @@ void fill_histories(const Scene& scene, const Gauges& gauges, const std::vector<
   }
 }
 
+// All files but summary.json (written last, with the timing of these).
 void write_outputs(const Scene& scene, const SimulationSummary& s,
                    const std::filesystem::path& dir) {
   output::write_gauges_h5(dir / "gauges.h5", s, scene.time.gauge_rate_hz);
@@ -469,7 +512,6 @@ void write_outputs(const Scene& scene, const SimulationSummary& s,
     if (q.source != "none") covered.push_back({q.id, q.y_m, q.z_m});
   io::write_sensors(dir / "sensors.csv", covered);
   io::write_traces_csv(dir / "traces.csv", s.traces);
-  io::write_json(dir / "summary.json", s.to_json());
 }
 
 std::atomic<bool> g_interrupt{false};  // set by the signal handler only
@@ -509,6 +551,22 @@ nlohmann::json SimulationSummary::to_json() const {
   j["effects"] = effects;
   j["steps"] = steps;
   j["wall_s"] = wall_s;
+  j["cpu_s"] = cpu_s;
+  auto opt = [](const std::optional<double>& v) {
+    return v ? nlohmann::json(*v) : nlohmann::json();
+  };
+  j["timing_s"] = {{"sph", opt(timing.sph)},
+                   {"fe", opt(timing.fe)},
+                   {"coupled", timing.coupled},
+                   {"setup", timing.setup},
+                   {"step_control", timing.step_control},
+                   {"gauges", timing.gauges},
+                   {"hole", timing.hole},
+                   {"output", timing.output},
+                   {"total", timing.total}};
+  j["solvers"] = solvers;
+  j["sph_steps"] = sph_steps;
+  j["fe_steps"] = fe_steps;
   j["end_time_s"] = end_time_s;
   j["energy_error"] = energy_error;
   j["particles"] = particles;
@@ -545,12 +603,17 @@ nlohmann::json SimulationSummary::to_json() const {
 
 SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
+  const double cpu0 = cpu_now();
+  SimulationSummary out;
+  auto& timing = out.timing;
   if (!options.out_dir.empty()) io::ensure_directory(options.out_dir);
 
+  const double setup0 = cpu_now();
   Model model(scene, options);
   Gauges gauges(scene, model);
+  timing.setup = cpu_now() - setup0;
+  out.solvers = model.solvers();
 
-  SimulationSummary out;
   out.scene = scene.name;
   out.effects = effects(scene);
   if (model.sph) out.particles = model.sph->size();
@@ -560,8 +623,10 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
         scene.projectile.diameter_m, scene.target.thickness_m, scene.projectile.velocity_m_s);
 
   std::unique_ptr<output::SnapshotSeries> snapshots;
-  if (!options.out_dir.empty() && model.sph && scene.time.snapshot_interval_s > 0.0)
+  if (!options.out_dir.empty() && model.sph && scene.time.snapshot_interval_s > 0.0) {
+    CpuScope c(timing.output);
     snapshots = std::make_unique<output::SnapshotSeries>(options.out_dir);
+  }
   double next_snapshot = 0.0;
 
   const double end = scene.time.end_s;
@@ -573,17 +638,24 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   std::vector<double> cur(w), prev(w), row;
   std::size_t taken = 0;
 
+  const double control0 = cpu_now();
   const double e0 = model.total_energy();
   const double e_scale0 = model.energy_scale();
+  timing.step_control = cpu_now() - control0;
   double max_drift = 0.0;
   auto drift = [&] {
+    CpuScope c(timing.step_control);
     const double scale = std::max(e_scale0, model.energy_scale());
     return scale > 0.0 ? std::abs(model.total_energy() - e0) / scale : 0.0;
   };
 
   Progress progress(scene.name.empty() ? "simulate" : "simulate " + scene.name, options.progress);
   double t = model.time();
-  gauges.sample(model, cur.data());
+  auto sample = [&](double* row_out) {
+    CpuScope c(timing.gauges);
+    gauges.sample(model, row_out);
+  };
+  sample(cur.data());
   double cur_t = t;
   // First sample at t = 0.
   while (taken < n_samples && static_cast<double>(taken) * gauge_dt <= t + 1e-15) {
@@ -592,6 +664,7 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
     ++taken;
   }
   if (snapshots) {
+    CpuScope c(timing.output);
     snapshots->write(model.sph->particles(), t);
     next_snapshot = scene.time.snapshot_interval_s;
   }
@@ -605,7 +678,11 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
       out.stop_reason = "interrupted";
       break;
     }
-    double dt = std::min(model.stable_dt(), end - t);
+    double dt = 0.0;
+    {
+      CpuScope c(timing.step_control);
+      dt = std::min(model.stable_dt(), end - t);
+    }
     if (!(dt > 0.0) || !std::isfinite(dt)) {
       failure = fmt::format("step {}: the stable time step is {} at t = {:.6g} s", steps, dt, t);
       break;
@@ -613,7 +690,7 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
     const double t_next_gauge = static_cast<double>(taken) * gauge_dt;
     const bool crosses = taken < n_samples && t_next_gauge <= t + dt;
     if (crosses && cur_t != t) {
-      gauges.sample(model, cur.data());
+      sample(cur.data());
       cur_t = t;
     }
     try {
@@ -626,7 +703,7 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
     const double t_new = model.time();
     if (crosses) {
       std::swap(prev, cur);
-      gauges.sample(model, cur.data());
+      sample(cur.data());
       cur_t = t_new;
       while (taken < n_samples && static_cast<double>(taken) * gauge_dt <= t_new + 1e-15) {
         const double tg = static_cast<double>(taken) * gauge_dt;
@@ -639,6 +716,7 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
     }
     t = t_new;
     if (snapshots && t >= next_snapshot - 1e-15) {
+      CpuScope c(timing.output);
       snapshots->write(model.sph->particles(), t);
       next_snapshot += scene.time.snapshot_interval_s;
     }
@@ -657,7 +735,10 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
     out.element_steps_per_s = static_cast<double>(out.elements * steps) / loop_s;
   }
   if (failure) out.stop_reason = *failure;
-  fill_histories(scene, gauges, rows, taken, out);
+  {
+    CpuScope c(timing.gauges);
+    fill_histories(scene, gauges, rows, taken, out);
+  }
   out.traces.t0_s = 0.0;
   out.traces.dt_s = gauge_dt;
   if (model.sph) {
@@ -670,13 +751,31 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
       }
     out.failed_fraction = target ? static_cast<double>(failed) / static_cast<double>(target) : 0.0;
     if (scene.projectile.shape == Shape::sphere && !scene.physics.lateral_periodic) {
+      CpuScope c(timing.hole);
       const auto hole = estimate_hole(scene, *model.sph);
       out.perforated = hole.perforated;
       if (hole.perforated) out.hole_diameter_m = hole.diameter_m;
     }
   }
+  out.sph_steps = model.sph ? model.sph->steps() : 0;
+  out.fe_steps = model.fe ? model.fe->steps() : 0;
+  if (model.tie) {
+    timing.sph.reset();
+    timing.fe.reset();
+  } else {
+    timing.sph = model.sph_cpu_s;
+    timing.fe = model.fe_cpu_s;
+  }
+  timing.coupled = model.coupled_cpu_s;
+  if (!options.out_dir.empty()) {
+    // Everything but summary.json itself, which carries the figures.
+    CpuScope c(timing.output);
+    write_outputs(scene, out, options.out_dir);
+  }
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  if (!options.out_dir.empty()) write_outputs(scene, out, options.out_dir);
+  timing.total = cpu_now() - cpu0;
+  out.cpu_s = timing.total;
+  if (!options.out_dir.empty()) io::write_json(options.out_dir / "summary.json", out.to_json());
   if (failure) throw NumericalError(*failure);
   return out;
 }

@@ -89,12 +89,34 @@ struct GaugeSummary {
   double peak_strain = 0.0;  // sensors: max |Eq. 15 strain| over both faces
 };
 
+// Where the run spent its time: process CPU seconds (CLOCK_PROCESS_CPUTIME_ID,
+// all threads), per component. A solver that is not built costs nothing and
+// shows 0 exactly. In a coupled run (SPH tied to FE) the tie stepper advances
+// both solvers in one call, so their split is not visible from here: sph and
+// fe are then empty and coupled holds SPH + FE + the transfer.
+struct ComponentTiming {
+  std::optional<double> sph = 0.0;  // sph::Solver::advance (uncoupled runs)
+  std::optional<double> fe = 0.0;   // fe::Solver::advance (uncoupled runs)
+  double coupled = 0.0;             // tie::Coupled::advance (SPH + FE + tie)
+  double setup = 0.0;               // building the solvers, the tie and the gauges
+  double step_control = 0.0;        // stable time step, energy bookkeeping
+  double gauges = 0.0;              // sampling and interpolating the gauges
+  double hole = 0.0;                // hole estimate from the final particles
+  double output = 0.0;              // snapshots, gauges.h5, CSVs, summary.json
+  double total = 0.0;               // the whole simulate() call
+};
+
 struct SimulationSummary {
   std::string scene;
   std::vector<std::string> effects;
   std::size_t steps = 0;
   double wall_s = 0.0;
-  double end_time_s = 0.0;  // simulated time reached
+  double cpu_s = 0.0;  // process CPU seconds of the whole call (timing.total)
+  ComponentTiming timing;
+  std::vector<std::string> solvers;  // the solvers built: "sph", "fe", "tie"
+  std::size_t sph_steps = 0;         // steps the SPH solver took (0: none built)
+  std::size_t fe_steps = 0;          // steps the FE solver took (0: none built)
+  double end_time_s = 0.0;           // simulated time reached
   double energy_error = 0.0;
   std::size_t particles = 0;
   std::size_t elements = 0;
