@@ -316,6 +316,14 @@ TEST(FeSolver, CutsTheSphRegionOutAndListsTheTieNodes) {
     EXPECT_EQ(inset.grid().hole_j1, 3);
     EXPECT_EQ(inset.grid().hole_k0, 13);
     EXPECT_EQ(inset.grid().hole_k1, 17);
+    // A region across the plate's whole width: its z edges are the plate's
+    // edges, not tied, so the inset leaves them open (no FE strip over the SPH).
+    Scene wide = sc;
+    wide.resolution.sph_region_z_m = 30e-3;
+    Solver w(wide, o);
+    EXPECT_EQ(w.grid().hole_k0, 0);
+    EXPECT_EQ(w.grid().hole_k1, 30);
+    EXPECT_EQ(w.grid().hole_j1, 3);
   }
   // Runs stably with the hole.
   s.set_initial_state({}, [&](double, double y, double z) {
