@@ -98,29 +98,75 @@ struct PassContext {
   std::size_t n;  // real particles
 };
 
-// All real particles of occupied cell c.
-// Per-thread scratch: the neighbour list of one particle with r^2 and r.
+// Per-thread scratch: the neighbour list of one particle with r^2.
+// Slot indices are 64-bit so that the pair loop's vectorisation factor is set
+// by the doubles (8 per AVX-512 vector), not by 16 packed 32-bit indices.
 struct Scratch {
-  std::vector<std::uint32_t> list;
-  std::vector<double> r2, r;
+  std::vector<std::uint64_t> list;
+  std::vector<double> r2;
 };
 
-// r[k] = sqrt(r2[k]). Kept out of the pair loop: with errno semantics (the
-// default -fmath-errno) the compiler will not vectorise a loop that calls
-// sqrt, so the square roots are taken here with explicit SIMD instructions.
-[[gnu::target("avx2")]] inline void sqrt_all_avx2(const double* __restrict r2, double* __restrict r,
-                                                  std::size_t n) {
-  std::size_t k = 0;
-  for (; k + 4 <= n; k += 4) _mm256_storeu_pd(r + k, _mm256_sqrt_pd(_mm256_loadu_pd(r2 + k)));
-  for (; k < n; ++k) r[k] = _mm_cvtsd_f64(_mm_sqrt_sd(_mm_setzero_pd(), _mm_set_sd(r2[k])));
+// Instruction sets the pass is compiled for (one clone each, chosen at run
+// time). All clones evaluate the same expressions; they differ in the SIMD
+// width of the sums over a particle's neighbours and in where GCC fuses a
+// multiply-add (-ffp-contract=fast is its C++ default), so results agree
+// between clones to round-off, and within one clone they are independent of
+// the thread count.
+enum class Isa { base, avx2, avx512 };
+
+// Candidate test of the slots of rows[0..nr) against particle i at (xi, yi,
+// zi): writes the slots within the support (r^2 < s2, j != i) to list/R2buf in
+// slot order and returns their number. The AVX-512 form tests 8 slots at a time
+// and compacts with the register form of vcompress (the memory form is
+// microcoded on AMD cores); it writes whole vectors, so the buffers need 8
+// entries of slack.
+#define HVI_SPH_AVX512 \
+  "avx512f,avx512vl,avx512dq,avx512bw,avx512cd,avx2,fma,popcnt,prefer-vector-width=512"
+using Row = std::pair<std::size_t, std::size_t>;
+[[gnu::target(HVI_SPH_AVX512)]] inline std::size_t candidates_avx512(
+    const double* __restrict X, const double* __restrict Y, const double* __restrict Z,
+    const Row* rows, int nr, std::size_t i, double xi, double yi, double zi, double s2,
+    std::uint64_t* __restrict list, double* __restrict R2buf) {
+  std::size_t cnt = 0;
+  const __m512d vx = _mm512_set1_pd(xi), vy = _mm512_set1_pd(yi), vz = _mm512_set1_pd(zi);
+  const __m512d vs2 = _mm512_set1_pd(s2);
+  const __m512i self = _mm512_set1_epi64(static_cast<long long>(i));
+  const __m512i lane = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7);
+  for (int r = 0; r < nr; ++r)
+    for (std::size_t j = rows[r].first, b = rows[r].second; j < b; j += 8) {
+      const std::size_t left = b - j;
+      const auto m = static_cast<__mmask8>(left >= 8 ? 0xFF : (1u << left) - 1u);
+      const __m512d dx = _mm512_sub_pd(vx, _mm512_maskz_loadu_pd(m, X + j));
+      const __m512d dy = _mm512_sub_pd(vy, _mm512_maskz_loadu_pd(m, Y + j));
+      const __m512d dz = _mm512_sub_pd(vz, _mm512_maskz_loadu_pd(m, Z + j));
+      const __m512d r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
+                                       _mm512_mul_pd(dz, dz));
+      const __m512i idx = _mm512_add_epi64(_mm512_set1_epi64(static_cast<long long>(j)), lane);
+      const __mmask8 k =
+          _mm512_mask_cmp_pd_mask(m, r2, vs2, _CMP_LT_OQ) & _mm512_cmpneq_epi64_mask(idx, self);
+      _mm512_storeu_pd(R2buf + cnt, _mm512_maskz_compress_pd(k, r2));
+      _mm512_storeu_si512(list + cnt, _mm512_maskz_compress_epi64(k, idx));
+      cnt += static_cast<std::size_t>(__builtin_popcount(k));
+    }
+  return cnt;
 }
-inline void sqrt_all_base(const double* __restrict r2, double* __restrict r, std::size_t n) {
-  std::size_t k = 0;
-  for (; k + 2 <= n; k += 2) _mm_storeu_pd(r + k, _mm_sqrt_pd(_mm_loadu_pd(r2 + k)));
-  for (; k < n; ++k) r[k] = _mm_cvtsd_f64(_mm_sqrt_sd(_mm_setzero_pd(), _mm_set_sd(r2[k])));
+[[gnu::always_inline]] inline std::size_t candidates_scalar(
+    const double* __restrict X, const double* __restrict Y, const double* __restrict Z,
+    const Row* rows, int nr, std::size_t i, double xi, double yi, double zi, double s2,
+    std::uint64_t* __restrict list, double* __restrict R2buf) {
+  std::size_t cnt = 0;
+  for (int r = 0; r < nr; ++r)
+    for (std::size_t j = rows[r].first; j < rows[r].second; ++j) {
+      const double dxx = xi - X[j], dyy = yi - Y[j], dzz = zi - Z[j];
+      const double r2 = dxx * dxx + dyy * dyy + dzz * dzz;
+      list[cnt] = j;
+      R2buf[cnt] = r2;
+      cnt += (r2 < s2) & (j != i);
+    }
+  return cnt;
 }
 
-template <bool Avx2, bool Str, bool AS, bool XS>
+template <Isa I, bool Str, bool AS, bool XS>
 [[gnu::always_inline]] inline void gather_cell(const PassContext& ctx, std::size_t c, Scratch& nb) {
   const CellGrid& g = ctx.g;
   const SlotData& D = ctx.d;
@@ -133,7 +179,7 @@ template <bool Avx2, bool Str, bool AS, bool XS>
   const auto key = static_cast<std::int64_t>(g.cell_key[c]);
   const std::int64_t cx = key % g.ncx, cy = (key / g.ncx) % g.ncy, cz = key / (g.ncx * g.ncy);
   const std::int64_t x0 = std::max<std::int64_t>(cx - 2, 0), x1 = std::min(cx + 2, g.ncx - 1);
-  std::pair<std::size_t, std::size_t> rows[25];
+  Row rows[25];
   int nr = 0;
   std::size_t span = 0;
   for (std::int64_t dz = -2; dz <= 2; ++dz)
@@ -143,14 +189,13 @@ template <bool Avx2, bool Str, bool AS, bool XS>
       const auto r = g.row(x0, x1, yy, zz);
       if (r.first < r.second) rows[nr++] = r, span += r.second - r.first;
     }
+  // 8 slots of slack: the AVX-512 test stores whole vectors.
   if (nb.list.size() < span + 8) {
     nb.list.resize(2 * span + 64);
     nb.r2.resize(2 * span + 64);
-    nb.r.resize(2 * span + 64);
   }
-  std::uint32_t* __restrict list = nb.list.data();
+  std::uint64_t* __restrict list = nb.list.data();
   double* __restrict R2buf = nb.r2.data();
-  double* __restrict Rbuf = nb.r.data();
 
   const double* __restrict X = D.x;
   const double* __restrict Y = D.y;
@@ -180,19 +225,17 @@ template <bool Avx2, bool Str, bool AS, bool XS>
   for (std::size_t i = b0; i < b1; ++i) {
     if (D.ghost[i]) continue;
     const double xi = X[i], yi = Y[i], zi = Z[i];
-    std::size_t cnt = 0;
-    for (int r = 0; r < nr; ++r)
-      for (std::size_t j = rows[r].first; j < rows[r].second; ++j) {
-        const double dxx = xi - X[j], dyy = yi - Y[j], dzz = zi - Z[j];
-        const double r2 = dxx * dxx + dyy * dyy + dzz * dzz;
-        list[cnt] = static_cast<std::uint32_t>(j);
-        R2buf[cnt] = r2;
-        cnt += (r2 < s2) & (j != i);
-      }
-    if constexpr (Avx2)
-      sqrt_all_avx2(R2buf, Rbuf, cnt);
+    std::size_t cnt;
+    if constexpr (I == Isa::avx512)
+      cnt = candidates_avx512(X, Y, Z, rows, nr, i, xi, yi, zi, s2, list, R2buf);
     else
-      sqrt_all_base(R2buf, Rbuf, cnt);
+      cnt = candidates_scalar(X, Y, Z, rows, nr, i, xi, yi, zi, s2, list, R2buf);
+    // Pad the list to whole SIMD vectors with particle i itself at r^2 = s2:
+    // its x_i - x_j = v_i - v_j = 0 makes every term exactly zero, and the
+    // sums then need no scalar remainder loop.
+    constexpr std::size_t vw = I == Isa::avx512 ? 8 : I == Isa::avx2 ? 4 : 2;
+    for (; cnt % vw != 0; ++cnt) list[cnt] = i, R2buf[cnt] = s2;
+    const std::size_t nvec = cnt / vw;  // tells the compiler no remainder is left
     const double vxi = VX[i], vyi = VY[i], vzi = VZ[i], rhoi = RHO[i], ci = C[i];
     const double ai0 = A0[i], ri0 = R0[i];
     double ai1 = 0, ai2 = 0, ai3 = 0, ai4 = 0, ai5 = 0, ri1 = 0, ri2 = 0, ri3 = 0, ri4 = 0, ri5 = 0;
@@ -205,11 +248,11 @@ template <bool Avx2, bool Str, bool AS, bool XS>
     double x_x = 0, x_y = 0, x_z = 0;
 #pragma omp simd reduction(+ : s_rho, s_x, s_y, s_z, s_e, l0, l1, l2, l3, l4, l5, l6, l7, l8, \
                                x_x, x_y, x_z) reduction(max : s_mu, s_v2)
-    for (std::size_t n = 0; n < cnt; ++n) {
-      const std::uint32_t j = list[n];
+    for (std::size_t n = 0; n < nvec * vw; ++n) {
+      const std::uint64_t j = list[n];
       const double dxx = xi - X[j], dyy = yi - Y[j], dzz = zi - Z[j];
       const double r2 = R2buf[n];
-      const double rr = Rbuf[n];
+      const double rr = std::sqrt(r2);  // vectorised: sim has -fno-math-errno
       const double q = rr * ih;
       const double tq = 2.0 - q;
       // Cubic spline, branch-free: (1/r) dW/dr and W (the outer branch is
@@ -289,16 +332,28 @@ template <bool Avx2, bool Str, bool AS, bool XS>
   }
 }
 
-// The same body compiled for AVX2+FMA (chosen at run time) and for the
-// baseline ISA.
+// The same body compiled for AVX-512, AVX2+FMA and the baseline ISA. The
+// solver calls gather_cell_avx2 where AVX2 is available; that clone hands the
+// cell on to the AVX-512 one where the CPU and OS support it.
+inline bool have_avx512() {
+  static const bool ok = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                         __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
+  return ok;
+}
+template <bool Str, bool AS, bool XS>
+[[gnu::target(HVI_SPH_AVX512)]] void gather_cell_avx512(const PassContext& ctx, std::size_t c,
+                                                        Scratch& nb) {
+  gather_cell<Isa::avx512, Str, AS, XS>(ctx, c, nb);
+}
 template <bool Str, bool AS, bool XS>
 [[gnu::target("avx2,fma")]] void gather_cell_avx2(const PassContext& ctx, std::size_t c,
                                                   Scratch& nb) {
-  gather_cell<true, Str, AS, XS>(ctx, c, nb);
+  if (have_avx512()) return gather_cell_avx512<Str, AS, XS>(ctx, c, nb);
+  gather_cell<Isa::avx2, Str, AS, XS>(ctx, c, nb);
 }
 template <bool Str, bool AS, bool XS>
 void gather_cell_base(const PassContext& ctx, std::size_t c, Scratch& nb) {
-  gather_cell<false, Str, AS, XS>(ctx, c, nb);
+  gather_cell<Isa::base, Str, AS, XS>(ctx, c, nb);
 }
 
 inline bool have_avx2() {
