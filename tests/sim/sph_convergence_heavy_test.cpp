@@ -175,8 +175,10 @@ SphereRun run_sphere(const SphereCase& c) {
 }
 
 void print(const SphereRun& r) {
-  std::printf("  %-34s dx %.2f mm, %6zu particles, %5zu steps, cpu %7.1f s, wall %7.1f s\n",
-              r.label.c_str(), r.dx * 1e3, r.particles, r.steps, r.cpu, r.wall);
+  std::printf(
+      "  %-34s dx %.2f mm, %6zu particles, %5zu steps, cpu %7.1f s, wall %7.1f s, energy drift "
+      "%.1e\n",
+      r.label.c_str(), r.dx * 1e3, r.particles, r.steps, r.cpu, r.wall, r.energy);
   for (std::size_t k = 0; k < r.times.size(); ++k)
     std::printf("     t %4.1f us: hole %5.2f mm (%.2f x Maiden), through-opening %5.2f mm (%.2f)\n",
                 r.times[k] * 1e6, r.hole[k].diameter_m * 1e3, r.hole[k].diameter_m / r.maiden,

@@ -323,3 +323,35 @@ TEST(SphTie, DrivenParticlesAtTheRegionBoundary) {
   EXPECT_EQ(s.driven_forces().size(), 3 * d.size());
   EXPECT_GT(s.energy().boundary_work_j, 0.0);
 }
+
+// Post-failure response (models/failure.hpp): with bulk failure a failed
+// particle carries no shear; with the directional crack response a failed
+// particle keeps the stresses along its crack plane (so some failed particles
+// carry deviatoric stress). Both conserve energy and stay finite.
+TEST(SphFailure, BulkAndCrackResponses) {
+  const Scene sc = impact_scene(4117.0, 0.001, 0.0008, 0.0001, 0.003);
+  for (auto resp : {models::FailureResponse::bulk, models::FailureResponse::crack}) {
+    sph::SolverOptions o;
+    o.failure_response = resp;
+    sph::Solver s(sc, o);
+    const double e0 = s.energy().total_j();
+    while (s.time() < 0.3e-6) s.advance(s.stable_dt());
+    const auto& P = s.particles();
+    ASSERT_TRUE(all_finite(P));
+    EXPECT_LT(std::abs(s.energy().total_j() - e0) / e0, 0.01);
+    std::size_t failed = 0, failed_with_shear = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.material[i] != 1 || P.damage[i] < 1.0) continue;
+      ++failed;
+      double s2 = 0;
+      for (int k = 0; k < 6; ++k) s2 += P.s[k][i] * P.s[k][i];
+      if (s2 > 0) ++failed_with_shear;
+    }
+    EXPECT_GT(failed, 10u);
+    if (resp == models::FailureResponse::bulk) {
+      EXPECT_EQ(failed_with_shear, 0u);
+    } else {
+      EXPECT_GT(failed_with_shear, 0u);
+    }
+  }
+}

@@ -87,11 +87,20 @@ TEST(SphereImpact, CoarseSphOnlyPerforatesAndTheShockDecaysToTheBulkSpeed) {
   EXPECT_NEAR(far / bulk, 1.0, 0.01);  // the bulk speed by 8 mm
 }
 
-// Maiden's law within 30% (issue 4). Measured: 9.22 mm at 0.4 mm spacing and
-// 9.76 mm at 0.3 mm (ratio 1.33, 1.41), so the coarse SPH hole is too large
-// and does not converge towards Maiden: disabled until the solver's hole size
-// (artificial viscosity, failure) is resolved; run it with
-// --gtest_also_run_disabled_tests.
+// Maiden's law within 30% (issue 4): not met, disabled (run it with
+// --gtest_also_run_disabled_tests). Measured (docs/sph-accuracy.md,
+// tests/sim/sph_convergence_heavy_test.cpp): 9.22, 9.40 and 9.28 mm at 0.4,
+// 0.3 and 0.2 mm spacing at 12 us vs Maiden 6.94 mm (ratio 1.33, 1.35, 1.34),
+// still growing (9.69 mm at 16 us). Cause: the paper's 400 MPa principal-
+// stress failure threshold is below the hardened flow stress of Al 2024
+// (0.38-0.49 GPa at 2-10% plastic strain), so the back-face release fails the
+// plastic zone (every particle within 4 mm of the axis by 2 us), and failed
+// material carries no tension or shear: the failed disc flows out with its
+// momentum. Not the hole measure (the through-opening is 5% smaller), not the
+// artificial viscosity (less viscosity gives a larger hole: 9.99 mm at
+// alpha/beta 0.2/0.4), not the post-failure variant (directional crack 9.24
+// mm). With a 1.2 GPa target failure stress (a spall strength) the hole is
+// 7.89 / 7.82 mm at 0.4 / 0.3 mm (ratio 1.14, 1.13) and saturates.
 TEST(SphereImpact, DISABLED_HoleDiameterNearMaiden) {
   const auto& s = coarse_run().s;
   ASSERT_TRUE(s.hole_diameter_m && s.maiden_hole_diameter_m);
