@@ -224,6 +224,17 @@ template <Isa I, bool Str, bool AS, bool XS>
 
   for (std::size_t i = b0; i < b1; ++i) {
     if (D.ghost[i]) continue;
+    // The rates are written in particle order, which is far from slot order:
+    // fetch the next slot's output lines now, while this particle's sums run.
+    if (i + 1 < b1 && !D.ghost[i + 1]) {
+      const Rates& po = ctx.out;
+      const std::size_t q = D.order[i + 1];
+      for (double* w : {po.drho + q, po.ax + q, po.ay + q, po.az + q, po.de + q, po.xs_x + q,
+                        po.xs_y + q, po.xs_z + q, po.signal + q})
+        __builtin_prefetch(w, 1);
+      if constexpr (Str)
+        __builtin_prefetch(po.L + 9 * q, 1), __builtin_prefetch(po.L + 9 * q + 8, 1);
+    }
     const double xi = X[i], yi = Y[i], zi = Z[i];
     std::size_t cnt;
     if constexpr (I == Isa::avx512)
