@@ -9,10 +9,13 @@
 //   eps_yz; eps_yz the tensor component) on both faces ("top" = front face
 //   x = -t/2, "bottom" = x = +t/2) and Eq. 15's strain along the direction from
 //   the impact point: eps = eps_zz cos^2 th + eps_yy sin^2 th + 2 eps_yz sin th cos th,
-//   th measured from the z axis. It is sampled by the FE far field where the FE
-//   grid holds it, else by the SPH near field (outermost particle layer, from
-//   the corrected displacement gradient); elsewhere it is "not covered" and
-//   has no trace (nothing is fabricated).
+//   th measured from the z axis. Inside the SPH region it is sampled by the
+//   SPH near field (outermost particle layer, from the corrected displacement
+//   gradient), elsewhere by the FE far field where the FE grid holds it;
+//   otherwise it is "not covered" and has no trace (nothing is fabricated).
+//   In a tied run the band within 2h of the SPH region's lateral edge is
+//   driven by the FE (docs/tie.md), so gauges there (probes too) are sampled
+//   from the FE; without the tie a sensor needs h of margin from the edge.
 // - A probe (x, y, z) records pressure, density, velocity and the full stress
 //   (SPH: kernel interpolation; FE: the element's linear-elastic stress).
 // - With symmetry planes a gauge on the mirrored side is sampled at its mirror
