@@ -67,6 +67,9 @@ E pick(const std::vector<std::string>& names, const std::vector<E>& values, cons
 struct Pending {
   std::string projectile_material = "al1100";
   std::string target_material = "al2024";
+  // Failure-stress overrides: Table 1's are static tensile strengths; a scene
+  // may name a dynamic (spall) strength instead.
+  std::optional<double> projectile_failure_stress_pa, target_failure_stress_pa;
 };
 
 std::vector<Key> make_registry(Pending& pending) {
@@ -83,6 +86,10 @@ std::vector<Key> make_registry(Pending& pending) {
   add("projectile.material", Type::string, "a material name in data/materials/",
       [&pending](Scene&, const Value& v) {
         pending.projectile_material = std::get<std::string>(v);
+      });
+  add("projectile.failure_stress_pa", Type::number,
+      "a failure stress > 0 in Pa (overrides the material's)", [&pending](Scene&, const Value& v) {
+        pending.projectile_failure_stress_pa = std::get<double>(v);
       });
   add("projectile.shape", Type::string, "sphere or slab",
       [](Scene& s, const Value& v) {
@@ -101,6 +108,10 @@ std::vector<Key> make_registry(Pending& pending) {
 
   add("target.material", Type::string, "a material name in data/materials/",
       [&pending](Scene&, const Value& v) { pending.target_material = std::get<std::string>(v); });
+  add("target.failure_stress_pa", Type::number,
+      "a failure stress > 0 in Pa (overrides the material's)", [&pending](Scene&, const Value& v) {
+        pending.target_failure_stress_pa = std::get<double>(v);
+      });
   add("target.size_y_m", Type::number, "a plate size > 0 in m",
       number(&Scene::target, &TargetSpec::size_y_m));
   add("target.size_z_m", Type::number, "a plate size > 0 in m",
@@ -474,6 +485,12 @@ void resolve_and_validate(Scene& s, Context& ctx, const Pending& pending) {
                                                     pending.target_material + "' (" + e.what() +
                                                     ")");
   }
+  if (pending.target_failure_stress_pa) {
+    check(*pending.target_failure_stress_pa > 0.0, ctx, "target.failure_stress_pa",
+          fmt::format("expected a failure stress > 0 in Pa, got {:g}",
+                      *pending.target_failure_stress_pa));
+    s.target.material.failure_stress_pa = *pending.target_failure_stress_pa;
+  }
 
   // Impact point: on the plate.
   check(std::abs(s.impact.y_m) <= 0.5 * t.size_y_m, ctx, "impact.y_m",
@@ -489,6 +506,12 @@ void resolve_and_validate(Scene& s, Context& ctx, const Pending& pending) {
       throw InputError(ctx.at("projectile.material"),
                        "projectile.material: unknown or invalid material '" +
                            pending.projectile_material + "' (" + e.what() + ")");
+    }
+    if (pending.projectile_failure_stress_pa) {
+      check(*pending.projectile_failure_stress_pa > 0.0, ctx, "projectile.failure_stress_pa",
+            fmt::format("expected a failure stress > 0 in Pa, got {:g}",
+                        *pending.projectile_failure_stress_pa));
+      p.material.failure_stress_pa = *pending.projectile_failure_stress_pa;
     }
     check(p.velocity_m_s > 0.0 && p.velocity_m_s <= 20000.0, ctx, "projectile.velocity_m_s",
           fmt::format("expected a speed in (0, 20000] m/s (the linear Us-up Hugoniots of Table 1 "

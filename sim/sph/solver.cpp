@@ -791,9 +791,12 @@ void Solver::Impl::predict(const M& m, double half) {
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const int mat = P.material[i];
-    pvx[i] = P.vx[i] + half * ax[i];
-    pvy[i] = P.vy[i] + half * ay_[i];
-    pvz[i] = P.vz[i] + half * az_[i];
+    // Driven particles move as the FE says: no predicted kick of their own.
+    const bool drv = driven_active && std::binary_search(driven.begin(), driven.end(), i);
+    const double hk = drv ? 0.0 : half;
+    pvx[i] = P.vx[i] + hk * ax[i];
+    pvy[i] = P.vy[i] + hk * ay_[i];
+    pvz[i] = P.vz[i] + hk * az_[i];
     const double rho = P.rho[i] + half * drho[i];
     const double e = P.e[i] + half * de[i];
     prho[i] = rho;

@@ -154,6 +154,14 @@ TEST(Scene, OverridesAreTypedByKey) {
   // Overriding a key the deck does not have adds it.
   const auto x = load_scene(scene_path("default"), {"physics.viscosity_alpha=0.5"});
   EXPECT_DOUBLE_EQ(x.physics.viscosity_alpha, 0.5);
+  // A scene may replace Table 1's static failure stresses by spall strengths;
+  // the material files keep the paper's values.
+  const auto f = load_scene(scene_path("default"),
+                            {"target.failure_stress_pa=1.2e9", "projectile.failure_stress_pa=6e8"});
+  EXPECT_DOUBLE_EQ(f.target.material.failure_stress_pa, 1.2e9);
+  EXPECT_DOUBLE_EQ(f.projectile.material.failure_stress_pa, 6e8);
+  EXPECT_DOUBLE_EQ(d.target.material.failure_stress_pa, 400e6);
+  EXPECT_DOUBLE_EQ(d.projectile.material.failure_stress_pa, 185e6);
 }
 
 TEST(Scene, BadOverridesNameTheKey) {
@@ -167,6 +175,8 @@ TEST(Scene, BadOverridesNameTheKey) {
   expect_error(p, {"projectile.velocity_m_s=nan"}, {"projectile.velocity_m_s", "NaN"});
   expect_error(p, {"novalue"}, {"key=value"});
   expect_error(p, {"sensors.P9.y_m=0.1"}, {"P9"});
+  expect_error(p, {"target.failure_stress_pa=-1"}, {"--set target.failure_stress_pa", "> 0"});
+  expect_error(p, {"projectile.failure_stress_pa=0"}, {"projectile.failure_stress_pa", "> 0"});
 }
 
 TEST(Scene, BadDecksNameFileLineAndKey) {

@@ -138,7 +138,7 @@ TEST(Tie, CoupledImpactRunIsStableAndTheWaveReachesTheFeSensors) {
   EXPECT_NEAR(r.end_time_s, 4e-6, 1e-12);
   std::printf("tie run: %zu particles, %zu elements, %zu steps, energy error %.2e\n", r.particles,
               r.elements, r.steps, r.energy_error);
-  EXPECT_LT(r.energy_error, 0.02);
+  EXPECT_LT(r.energy_error, 2e-3);  // measured 2.1e-4
   ASSERT_EQ(r.sensors.size(), 2u);
   for (const auto& q : r.sensors) {
     EXPECT_EQ(q.source, "fe") << q.id;
@@ -156,13 +156,13 @@ TEST(Tie, CoupledImpactRunIsStableAndTheWaveReachesTheFeSensors) {
 
 // Issue 5: "a wave crossing the interface reflects less than 5 % of its
 // amplitude". Measured here (4 particle layers, 0.5 mm particles and elements,
-// 3 x 2 mm bar): 24.5 % -- NOT met. docs/tie.md has the diagnosis: the SPH strip
+// 3 x 2 mm bar): 21.4 % -- NOT met. docs/tie.md has the diagnosis: the SPH strip
 // is ~20 % slower than the FE strip at 4 layers (SPH free-surface kernel
-// deficiency), and the SPH solver's predicted state moves the driven band with
-// v + dt/2 a (its own kick) instead of the imposed velocity, which costs the
-// transmission (0.855 instead of 0.93) and the energy balance (12 % instead of
-// 1.5 %). The test pins what holds today, with bounds just above the measured
-// values so that any regression (or the SPH fix) shows: the reflection, the
+// deficiency). The SPH solver's predicted state used to move the driven band
+// with v + dt/2 a (its own kick) instead of the imposed velocity (transmission
+// 0.855, reflection 24.5 %, energy 12 %); with the driven particles excluded
+// from the predicted kick: 0.934, 21.4 %, 1.5 %. The test pins what holds today, with bounds just
+// above the measured values so that any regression (or the SPH fix) shows: the reflection, the
 // transmission, momentum conserved to round-off across both interfaces, and the
 // scheme (one step of min(SPH, FE) stable steps, no subcycling) stable over the
 // ~700 steps with the coupled energy bounded.
@@ -176,11 +176,11 @@ TEST(Tie, PlanePulseThroughATiedBarReflectionTransmissionAndStability) {
   EXPECT_DOUBLE_EQ(b.dt_ratio, 1.0);          // the scheme: the smaller of the two steps
   EXPECT_LT(b.early / b.incident, 2e-3);      // causality: nothing before the reflection
   EXPECT_GT(b.reflected / b.incident, 0.01);  // the measurement sees the interface
-  EXPECT_LT(b.reflected / b.incident, 0.28);  // measured 24.5 % (the issue asks 5 %)
-  EXPECT_GT(b.transmitted, 0.75);             // measured 0.855
+  EXPECT_LT(b.reflected / b.incident, 0.24);  // measured 21.4 % (the issue asks 5 %)
+  EXPECT_GT(b.transmitted, 0.9);              // measured 0.934
   EXPECT_GT(b.delay_s, 0.0);                  // the SPH strip is the slower one
   EXPECT_LT(b.dp_rel, 1e-12);
-  EXPECT_LT(b.de_rel, 0.15);  // measured 0.118 (1.5e-2 with the SPH predictor fix)
+  EXPECT_LT(b.de_rel, 0.03);  // measured 1.5e-2
 }
 
 }  // namespace
