@@ -4,15 +4,24 @@
 // quarter model, 0.1 mm spacing, 9 x 9 mm SPH region: ~44k particles.
 // Arguments: threads, 10 h/dx. h = 1.2 dx gives 56 lattice neighbours within
 // 2h (DESIGN.md's 50-57), the default 1.3 gives 80. Items per second are
-// particle-steps per second.
+// particle-steps per wall second; the counter per_core_per_s is particle-steps
+// per second of process CPU time (all threads), the figure of the 1e6 target,
+// which stays meaningful on a shared, loaded machine.
 #include <benchmark/benchmark.h>
 
+#include <ctime>
 #include <string>
 
 #include "core/material.hpp"
 #include "sim/sph/solver.hpp"
 
 namespace {
+
+double process_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 hvi::sim::Scene sphere_on_plate(double ratio) {
   using namespace hvi::sim;
@@ -41,9 +50,12 @@ void BM_SphStep(benchmark::State& state) {
   hvi::sim::sph::Solver s(sphere_on_plate(0.1 * static_cast<double>(state.range(1))), opt);
   // Into the impact, so that the shocked, deforming state is what is timed.
   for (int k = 0; k < 40; ++k) s.advance(s.stable_dt());
+  const double c0 = process_cpu_s();
   for (auto _ : state) s.advance(s.stable_dt());
-  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) *
-                          static_cast<int64_t>(s.size()));
+  const double cpu = process_cpu_s() - c0;
+  const auto items = static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(s.size());
+  state.SetItemsProcessed(items);
+  state.counters["per_core_per_s"] = cpu > 0 ? static_cast<double>(items) / cpu : 0.0;
   state.counters["particles"] = static_cast<double>(s.size());
 }
 BENCHMARK(BM_SphStep)
