@@ -52,6 +52,11 @@ Runner add_simulate(CLI::App& app) {
     for (const auto& e : s.effects) effects += (effects.empty() ? "" : ",") + e;
     fmt::print("{}: {} steps, {} particles, {} elements, {:.1f} s wall, energy error {:.2e} [{}]\n",
                scene.name, s.steps, s.particles, s.elements, s.wall_s, s.energy_error, effects);
+    const auto& tm = s.timing;
+    fmt::print("cpu {:.1f} s: {}setup {:.2f} s, gauges {:.2f} s, output {:.2f} s\n", s.cpu_s,
+               tm.sph && tm.fe ? fmt::format("sph {:.2f} s, fe {:.2f} s, ", *tm.sph, *tm.fe)
+                               : fmt::format("coupled sph+fe+tie {:.2f} s, ", tm.coupled),
+               tm.setup, tm.gauges, tm.output);
     if (s.hole_diameter_m)
       fmt::print("hole diameter {:.2f} mm (Maiden: {:.2f} mm)\n", *s.hole_diameter_m * 1e3,
                  s.maiden_hole_diameter_m.value_or(0.0) * 1e3);
