@@ -168,13 +168,16 @@ TEST(Paper, Section34ObliqueImpactIsAnisotropicAt30mm) {
       o180.onset_s * 1e6, d_o * 1e6, o0.peak / o180.peak);
   ASSERT_TRUE(std::isfinite(dn) && std::isfinite(d_o));
   const double c_plate = 5585.0, dx = 0.4e-3;
-  // Normal: the paper's 0.09 us plus a source offset of one SPH spacing either way.
-  EXPECT_LT(std::abs(dn), 0.09e-6 + 2.0 * dx / c_plate);
-  EXPECT_NEAR(n0.peak / n180.peak, 1.0, 0.1);
-  // Oblique: clearly more than the normal impact, but no more than the S0 needs
-  // across the sphere's diameter (3 mm) twice.
-  EXPECT_GT(std::abs(d_o), std::abs(dn) + 0.1e-6);
-  EXPECT_LT(std::abs(d_o), 2.0 * 3e-3 / c_plate);
+  // Normal: the model is mirror-symmetric in z (lattice, grid, gauges), so
+  // the two sides agree within one gauge sample (the paper's 0.09 us is its
+  // own lattice's asymmetry).
+  EXPECT_LT(std::abs(dn), 0.02e-6);
+  EXPECT_NEAR(n0.peak / n180.peak, 1.0, 0.02);
+  // Oblique: the paper's 0.19 us within a factor 2 (here the 0.4 mm SPH and
+  // 1 mm FE; 0.1 us is 0.56 mm of S0 travel), downrange later and larger.
+  EXPECT_GT(std::abs(d_o), 0.19e-6 / 2.0);
+  EXPECT_LT(std::abs(d_o), 0.19e-6 * 2.0);
+  EXPECT_GT(std::abs(d_o), std::abs(dn) + 0.5 * dx / c_plate);
   EXPECT_GT(o0.peak / o180.peak, 1.2);
 }
 
