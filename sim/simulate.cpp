@@ -190,7 +190,12 @@ struct ProbeSlot {
   ProbeSpec spec;
   Mapped at;
   Source source = Source::none;
-  FeCell cell;
+  // FE: the cells holding (x +- d, y +- d, z +- d), d a millionth of an element,
+  // each once; the gradient is averaged over them, so a probe on an element
+  // face, edge or node (the mid-plane x = 0 is a node plane with an even
+  // number of layers) reads the elements meeting there, not the one on the
+  // + side. Inside an element this is the point value.
+  std::vector<FeCell> cells;
 };
 
 struct SensorSlot {
@@ -244,10 +249,25 @@ class Gauges {
           m.sph->sample(p.x_m, slot.at.y, slot.at.z).valid) {
         slot.source = Source::sph;
       } else if (m.fe) {
-        if (auto c = fe_cell(*m.fe, p.x_m, slot.at.y, slot.at.z)) {
-          slot.source = Source::fe;
-          slot.cell = *c;
-        }
+        const auto& g = m.fe->grid();
+        const double d = 1e-6 * std::min({g.hx, g.hy, g.hz});
+        for (const double sx : {-d, d})
+          for (const double sy : {-d, d})
+            for (const double sz : {-d, d})
+              if (auto c = fe_cell(*m.fe, p.x_m + sx, slot.at.y + sy, slot.at.z + sz)) {
+                // Local coordinates of the probe itself in that cell.
+                auto local = [](double v, double v0, double step, int idx) {
+                  return std::clamp((v - v0) / step - idx, 0.0, 1.0);
+                };
+                c->xi = local(p.x_m, g.x0, g.hx, c->i);
+                c->eta = local(slot.at.y, g.y0, g.hy, c->j);
+                c->zeta = local(slot.at.z, g.z0, g.hz, c->k);
+                const bool seen = std::any_of(
+                    slot.cells.begin(), slot.cells.end(),
+                    [&](const FeCell& e) { return e.i == c->i && e.j == c->j && e.k == c->k; });
+                if (!seen) slot.cells.push_back(*c);
+              }
+        if (!slot.cells.empty()) slot.source = Source::fe;
       }
       probes_.push_back(slot);
     }
@@ -372,32 +392,35 @@ class Gauges {
 
   void sample_fe_probe(const fe::Solver& fe, const ProbeSlot& p, double* out) const {
     const auto& g = fe.grid();
-    const auto& c = p.cell;
     const auto& mat = scene_.target.material;
     const double mu = mat.shear_modulus_pa, lambda = mat.bulk_modulus_pa() - 2.0 * mu / 3.0;
     double grad[3][3] = {};
     double v[3] = {};
     const double hs[3] = {g.hx, g.hy, g.hz};
-    const double loc[3] = {c.xi, c.eta, c.zeta};
-    for (int a = 0; a < 2; ++a)
-      for (int b = 0; b < 2; ++b)
-        for (int d = 0; d < 2; ++d) {
-          const int off[3] = {a, b, d};
-          double n[3], dn[3];
-          for (int ax = 0; ax < 3; ++ax) {
-            n[ax] = off[ax] ? loc[ax] : 1.0 - loc[ax];
-            dn[ax] = (off[ax] ? 1.0 : -1.0) / hs[ax];
+    const double wc = 1.0 / static_cast<double>(p.cells.size());
+    for (const auto& c : p.cells) {
+      const double loc[3] = {c.xi, c.eta, c.zeta};
+      for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b)
+          for (int d = 0; d < 2; ++d) {
+            const int off[3] = {a, b, d};
+            double n[3], dn[3];
+            for (int ax = 0; ax < 3; ++ax) {
+              n[ax] = off[ax] ? loc[ax] : 1.0 - loc[ax];
+              dn[ax] = (off[ax] ? 1.0 : -1.0) / hs[ax];
+            }
+            const std::size_t node = g.node(c.i + a, c.j + b, c.k + d);
+            const auto u = fe.displacement(node);
+            const auto vel = fe.velocity(node);
+            const double w = wc * n[0] * n[1] * n[2];
+            const double dw[3] = {wc * dn[0] * n[1] * n[2], wc * n[0] * dn[1] * n[2],
+                                  wc * n[0] * n[1] * dn[2]};
+            for (int r = 0; r < 3; ++r) {
+              v[r] += w * vel[r];
+              for (int q = 0; q < 3; ++q) grad[r][q] += u[r] * dw[q];
+            }
           }
-          const std::size_t node = g.node(c.i + a, c.j + b, c.k + d);
-          const auto u = fe.displacement(node);
-          const auto vel = fe.velocity(node);
-          const double w = n[0] * n[1] * n[2];
-          const double dw[3] = {dn[0] * n[1] * n[2], n[0] * dn[1] * n[2], n[0] * n[1] * dn[2]};
-          for (int r = 0; r < 3; ++r) {
-            v[r] += w * vel[r];
-            for (int q = 0; q < 3; ++q) grad[r][q] += u[r] * dw[q];
-          }
-        }
+    }
     double eps[3][3];
     for (int r = 0; r < 3; ++r)
       for (int q = 0; q < 3; ++q) eps[r][q] = 0.5 * (grad[r][q] + grad[q][r]);
