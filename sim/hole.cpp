@@ -1,6 +1,7 @@
 #include "sim/hole.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -13,6 +14,15 @@ namespace hvi::sim {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+
+// The SPH patch's (y, z) extent as modelled (symmetry planes cut it at the
+// impact point): y_lo, z_lo, y_hi, z_hi.
+std::array<double, 4> modelled_patch(const Scene& s) {
+  const auto& r = s.resolution;
+  return {s.physics.symmetry_y ? s.impact.y_m : s.impact.y_m - 0.5 * r.sph_region_y_m,
+          s.physics.symmetry_z ? s.impact.z_m : s.impact.z_m - 0.5 * r.sph_region_z_m,
+          s.impact.y_m + 0.5 * r.sph_region_y_m, s.impact.z_m + 0.5 * r.sph_region_z_m};
+}
 }  // namespace
 
 HoleEstimate estimate_hole(const Scene& s, const sph::Solver& sph) {
@@ -22,10 +32,7 @@ HoleEstimate estimate_hole(const Scene& s, const sph::Solver& sph) {
   const double tol = std::max(dx, 0.5 * s.target.thickness_m);
   const double front = sph.front_face_x() - tol, back = sph.back_face_x() + tol;
   const auto& r = s.resolution;
-  const double y_lo = s.physics.symmetry_y ? s.impact.y_m : s.impact.y_m - 0.5 * r.sph_region_y_m;
-  const double z_lo = s.physics.symmetry_z ? s.impact.z_m : s.impact.z_m - 0.5 * r.sph_region_z_m;
-  const double y_hi = s.impact.y_m + 0.5 * r.sph_region_y_m;
-  const double z_hi = s.impact.z_m + 0.5 * r.sph_region_z_m;
+  const auto [y_lo, z_lo, y_hi, z_hi] = modelled_patch(s);
   const int ny = std::max(1, static_cast<int>(std::floor((y_hi - y_lo) / c)));
   const int nz = std::max(1, static_cast<int>(std::floor((z_hi - z_lo) / c)));
   std::vector<double> initial(static_cast<std::size_t>(ny) * nz, 0.0), now(initial.size(), 0.0);
@@ -175,11 +182,7 @@ HoleEstimate estimate_through_opening(const Scene& s, const sph::Solver& sph,
   const std::size_t plate = find(far);
   // Projection on cells of one spacing, origin at the impact point (the
   // symmetry planes fold the model onto y, z >= impact).
-  const auto& r = s.resolution;
-  const double y_lo = s.physics.symmetry_y ? s.impact.y_m : s.impact.y_m - 0.5 * r.sph_region_y_m;
-  const double z_lo = s.physics.symmetry_z ? s.impact.z_m : s.impact.z_m - 0.5 * r.sph_region_z_m;
-  const double y_hi = s.impact.y_m + 0.5 * r.sph_region_y_m;
-  const double z_hi = s.impact.z_m + 0.5 * r.sph_region_z_m;
+  const auto [y_lo, z_lo, y_hi, z_hi] = modelled_patch(s);
   const int ny = std::max(1, static_cast<int>(std::ceil((y_hi - y_lo) / dx)));
   const int nz = std::max(1, static_cast<int>(std::ceil((z_hi - z_lo) / dx)));
   std::vector<char> covered(static_cast<std::size_t>(ny) * nz, 0);
