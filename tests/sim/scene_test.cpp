@@ -160,8 +160,11 @@ TEST(Scene, OverridesAreTypedByKey) {
                             {"target.failure_stress_pa=1.2e9", "projectile.failure_stress_pa=6e8"});
   EXPECT_DOUBLE_EQ(f.target.material.failure_stress_pa, 1.2e9);
   EXPECT_DOUBLE_EQ(f.projectile.material.failure_stress_pa, 6e8);
-  EXPECT_DOUBLE_EQ(d.target.material.failure_stress_pa, 400e6);
+  // The default scene names a spall strength for its plate; Table 1's 400 MPa
+  // stays in the material file and in the paper-resolution scenes.
+  EXPECT_DOUBLE_EQ(d.target.material.failure_stress_pa, 1.2e9);
   EXPECT_DOUBLE_EQ(d.projectile.material.failure_stress_pa, 185e6);
+  EXPECT_DOUBLE_EQ(load_scene(scene_path("normal")).target.material.failure_stress_pa, 400e6);
 }
 
 TEST(Scene, BadOverridesNameTheKey) {

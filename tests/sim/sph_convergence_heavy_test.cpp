@@ -141,7 +141,10 @@ struct SphereCase {
 };
 
 SphereRun run_sphere(const SphereCase& c) {
-  std::vector<std::string> ov{"physics.far_field=none", "resolution.sph_region_y_m=0.02",
+  // The paper's failure stresses (the default scene names a spall strength).
+  std::vector<std::string> ov{"physics.far_field=none",
+                              "target.failure_stress_pa=400e6",
+                              "resolution.sph_region_y_m=0.02",
                               "resolution.sph_region_z_m=0.02",
                               "resolution.sph_spacing_m=" + fmt::format("{:.9g}", c.dx),
                               "time.end_s=" + fmt::format("{:.9g}", c.end_s)};

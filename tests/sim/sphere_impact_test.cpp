@@ -2,7 +2,8 @@
 // 3 mm Al 1100 sphere at 4117 m/s perforates the 2 mm Al 2024 plate. Checks:
 // the run ends without NaN (a NumericalError would throw), the plate is
 // perforated, the hole diameter is within 30% of Maiden's empirical law
-// (an order-of-magnitude check, ~6.9 mm), the total energy drifts under 1%, and
+// (an order-of-magnitude check, ~6.9 mm; the default scene's plate fails at a
+// spall strength, see below), the total energy drifts under 1%, and
 // the shock speed along the Table 2 gauge line falls from well above the bulk
 // speed near the spot towards the bulk speed by 8 mm (Figure 3's trend).
 #include <cmath>
@@ -87,34 +88,39 @@ TEST(SphereImpact, CoarseSphOnlyPerforatesAndTheShockDecaysToTheBulkSpeed) {
   EXPECT_NEAR(far / bulk, 1.0, 0.01);  // the bulk speed by 8 mm
 }
 
-// Maiden's law within 30% (issue 4). With the paper's failure stresses (400 MPa
-// target, Table 1) the hole is 9.22, 9.40 and 9.28 mm at 0.4, 0.3 and 0.2 mm
-// spacing at 12 us vs Maiden 6.94 mm (ratio 1.33-1.35) and still growing:
-// docs/sph-accuracy.md shows why. 400 MPa is a static tensile strength, below
-// the hardened flow stress of Al 2024 (0.38-0.49 GPa at 2-10% plastic strain),
-// so the back-face release fails the whole plastic zone and the failed disc
-// (no tension, no shear) flows out with its momentum. Not the hole measure, not
-// the artificial viscosity, not the post-failure variant. At these strain
-// rates the tensile strength that matters is the spall strength, about
-// 1.2-1.5 GPa for 2024 aluminium in plate-impact tests (Kanel et al.): with
-// the lower end of that range the hole is within 30% and stops growing.
+// Maiden's law within 30% (issue 4). With Table 1's failure stresses (400 MPa
+// target) the hole is 9.22, 9.40 and 9.28 mm at 0.4, 0.3 and 0.2 mm spacing
+// at 12 us vs Maiden 6.94 mm (ratio 1.33-1.35) and still growing (15.3 mm at
+// the default scene's 45 us): docs/sph-accuracy.md shows why. 400 MPa is a
+// static tensile strength, below the hardened flow stress of Al 2024
+// (0.38-0.49 GPa at 2-10% plastic strain), so the back-face release fails the
+// whole plastic zone and the failed disc (no tension, no shear) flows out with
+// its momentum. Not the hole measure, not the artificial viscosity, not the
+// post-failure variant. At these strain rates the tensile strength that
+// matters is the spall strength, about 1.2-1.5 GPa for 2024 aluminium in
+// plate-impact tests (Kanel et al.); the default scene names the lower end.
 TEST(SphereImpact, HoleDiameterNearMaidenWithTheSpallStrength) {
+  const auto& spall = coarse_run().s;
+  ASSERT_DOUBLE_EQ(coarse_run().scene.target.material.failure_stress_pa, 1.2e9);
   const Scene scene =
       load_scene(std::filesystem::path(HVI_DATA_DIR) / "scenes" / "default.toml",
                  {"physics.far_field=none", "time.end_s=12e-6", "resolution.sph_region_y_m=0.02",
-                  "resolution.sph_region_z_m=0.02", "target.failure_stress_pa=1.2e9"});
+                  "resolution.sph_region_z_m=0.02", "target.failure_stress_pa=400e6"});
   SimulateOptions o;
   o.progress = false;
-  const auto s = simulate(scene, o);
-  ASSERT_TRUE(s.hole_diameter_m && s.maiden_hole_diameter_m);
-  const double ratio = *s.hole_diameter_m / *s.maiden_hole_diameter_m;
-  const double paper = *coarse_run().s.hole_diameter_m / *s.maiden_hole_diameter_m;
-  std::printf("spall strength 1.2 GPa: hole %.2f mm (ratio %.2f); paper's 400 MPa: ratio %.2f\n",
-              *s.hole_diameter_m * 1e3, ratio, paper);
+  const auto paper = simulate(scene, o);
+  ASSERT_TRUE(spall.hole_diameter_m && spall.maiden_hole_diameter_m && paper.hole_diameter_m);
+  const double ratio = *spall.hole_diameter_m / *spall.maiden_hole_diameter_m;
+  const double paper_ratio = *paper.hole_diameter_m / *spall.maiden_hole_diameter_m;
+  std::printf(
+      "spall strength 1.2 GPa: hole %.2f mm (ratio %.2f); Table 1's 400 MPa: %.2f mm "
+      "(ratio %.2f)\n",
+      *spall.hole_diameter_m * 1e3, ratio, *paper.hole_diameter_m * 1e3, paper_ratio);
   EXPECT_NEAR(ratio, 1.0, 0.30);  // measured 1.14
-  EXPECT_LT(s.energy_error, 0.01);
-  // The stronger plate fails a smaller zone: a smaller hole than with 400 MPa.
-  EXPECT_LT(ratio, paper);
+  EXPECT_LT(paper.energy_error, 0.01);
+  // The weaker plate fails a wider zone: a larger hole, though bounded.
+  EXPECT_GT(paper_ratio, ratio);
+  EXPECT_LT(paper_ratio, 2.0);  // measured 1.33
 }
 
 }  // namespace
