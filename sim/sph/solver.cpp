@@ -288,6 +288,7 @@ class Solver::Impl {
 
   // FE tie.
   std::vector<std::size_t> driven;
+  std::vector<std::uint8_t> is_driven;  // per particle: in `driven`
   bool driven_active = false;
   double boundary_work = 0.0;
 
@@ -538,6 +539,8 @@ Solver::Impl::Impl(const Scene& sc, const SolverOptions& options)
         mats[k]->specific_heat_j_kg_k > 0 ? mats[k]->specific_heat_j_kg_k : 1.0;
   }
   build_particles();
+  is_driven.assign(P.size(), 0);
+  for (std::size_t i : driven) is_driven[i] = 1;
   // Below ~8k particles a step is shorter than the cost of waking threads.
   threads = opt.threads > 0
                 ? opt.threads
@@ -792,7 +795,7 @@ void Solver::Impl::predict(const M& m, double half) {
   for (std::size_t i = 0; i < n; ++i) {
     const int mat = P.material[i];
     // Driven particles move as the FE says: no predicted kick of their own.
-    const bool drv = driven_active && std::binary_search(driven.begin(), driven.end(), i);
+    const bool drv = driven_active && is_driven[i];
     const double hk = drv ? 0.0 : half;
     pvx[i] = P.vx[i] + hk * ax[i];
     pvy[i] = P.vy[i] + hk * ay_[i];
@@ -880,7 +883,7 @@ void Solver::Impl::finish(const M& m, double half) {
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const int mat = P.material[i];
-    if (!driven_active || !std::binary_search(driven.begin(), driven.end(), i)) {
+    if (!driven_active || !is_driven[i]) {
       P.vx[i] += half * ax[i];
       P.vy[i] += half * ay_[i];
       P.vz[i] += half * az_[i];
@@ -980,7 +983,7 @@ void Solver::Impl::half_kick(double half, bool with_s) {
   const std::size_t n = P.size();
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (!driven_active || !std::binary_search(driven.begin(), driven.end(), i)) {
+    if (!driven_active || !is_driven[i]) {
       P.vx[i] += half * ax[i];
       P.vy[i] += half * ay_[i];
       P.vz[i] += half * az_[i];
