@@ -15,6 +15,7 @@
 #include "sim/hugoniot.hpp"
 #include "sim/scene.hpp"
 #include "sim/simulate.hpp"
+#include "tests/sim/fit.hpp"
 
 namespace {
 
@@ -64,13 +65,7 @@ FlyerResult run_flyer(double velocity) {
     EXPECT_TRUE(g.arrival_s.has_value()) << id;
     if (g.arrival_s) pts.emplace_back(*g.arrival_s, g.x_m);
   }
-  double mt = 0, mx = 0;
-  for (auto [t, x] : pts) mt += t, mx += x;
-  mt /= static_cast<double>(pts.size());
-  mx /= static_cast<double>(pts.size());
-  double sxy = 0, sxx = 0;
-  for (auto [t, x] : pts) sxy += (t - mt) * (x - mx), sxx += (t - mt) * (t - mt);
-  r.shock_speed_m_s = sxx > 0 ? sxy / sxx : 0.0;
+  r.shock_speed_m_s = hvi::sim::testing::least_squares_slope(pts);
   // Plateau: median pressure at 1 mm depth once the shock front (about 3h
   // wide) has passed, until the end of the run (before any release arrives).
   const auto& p = probe(s, "d1.0mm");

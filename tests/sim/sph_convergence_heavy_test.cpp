@@ -33,6 +33,7 @@
 #include "sim/scene.hpp"
 #include "sim/simulate.hpp"
 #include "sim/sph/solver.hpp"
+#include "tests/sim/fit.hpp"
 
 namespace {
 
@@ -93,13 +94,7 @@ FlyerRow run_flyer(double dx) {
     if (g.arrival_s) pts.emplace_back(*g.arrival_s, g.x_m);
     if (g.id == "d4mm") g4 = &g;
   }
-  double mt = 0, mx = 0;
-  for (auto [t, x] : pts) mt += t, mx += x;
-  mt /= static_cast<double>(pts.size());
-  mx /= static_cast<double>(pts.size());
-  double sxy = 0, sxx = 0;
-  for (auto [t, x] : pts) sxy += (t - mt) * (x - mx), sxx += (t - mt) * (t - mt);
-  r.us_err = (sxx > 0 ? sxy / sxx : 0.0) / us - 1.0;
+  r.us_err = hvi::sim::testing::least_squares_slope(pts) / us - 1.0;
   // Plateau: the front (about 3h) has passed 4 mm depth.
   const ProbeHistory* ph = nullptr;
   for (const auto& q : s.probes)
