@@ -10,8 +10,6 @@
 #include <optional>
 #include <stdexcept>
 
-#include <time.h>
-
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
@@ -19,6 +17,7 @@
 #include "core/error.hpp"
 #include "core/io.hpp"
 #include "core/progress.hpp"
+#include "sim/cpu_clock.hpp"
 #include "sim/fe/solver.hpp"
 #include "sim/hugoniot.hpp"
 #include "sim/output/gauges_h5.hpp"
@@ -29,26 +28,6 @@
 namespace hvi::sim {
 
 namespace {
-
-// Process CPU time (all threads), s.
-double cpu_now() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-// Adds the CPU time of its scope to a counter.
-class CpuScope {
- public:
-  explicit CpuScope(double& acc) : acc_(acc), t0_(cpu_now()) {}
-  ~CpuScope() { acc_ += cpu_now() - t0_; }
-  CpuScope(const CpuScope&) = delete;
-  CpuScope& operator=(const CpuScope&) = delete;
-
- private:
-  double& acc_;
-  double t0_;
-};
 
 // ---------------------------------------------------------------------------
 // Symmetry: the modelled part keeps y >= impact.y (z >= impact.z).
@@ -598,15 +577,17 @@ nlohmann::json SimulationSummary::to_json() const {
   auto opt = [](const std::optional<double>& v) {
     return v ? nlohmann::json(*v) : nlohmann::json();
   };
-  j["timing_s"] = {{"sph", opt(timing.sph)},
-                   {"fe", opt(timing.fe)},
-                   {"coupled", timing.coupled},
-                   {"setup", timing.setup},
-                   {"step_control", timing.step_control},
-                   {"gauges", timing.gauges},
-                   {"hole", timing.hole},
-                   {"output", timing.output},
-                   {"total", timing.total}};
+  auto& timing_j = j["timing_s"];
+  timing_j["sph"] = opt(timing.sph);
+  timing_j["fe"] = opt(timing.fe);
+  timing_j["coupled"] = timing.coupled;
+  timing_j["tie"] = timing.tie;
+  timing_j["setup"] = timing.setup;
+  timing_j["step_control"] = timing.step_control;
+  timing_j["gauges"] = timing.gauges;
+  timing_j["hole"] = timing.hole;
+  timing_j["output"] = timing.output;
+  timing_j["total"] = timing.total;
   j["solvers"] = solvers;
   j["sph_steps"] = sph_steps;
   j["fe_steps"] = fe_steps;
@@ -803,8 +784,10 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   out.sph_steps = model.sph ? model.sph->steps() : 0;
   out.fe_steps = model.fe ? model.fe->steps() : 0;
   if (model.tie) {
-    timing.sph.reset();
-    timing.fe.reset();
+    // The stepper times its own calls into each solver; the rest of coupled is the tie.
+    timing.sph = model.tie->sph_cpu_s();
+    timing.fe = model.tie->fe_cpu_s();
+    timing.tie = model.tie->tie_cpu_s();
   } else {
     timing.sph = model.sph_cpu_s;
     timing.fe = model.fe_cpu_s;

@@ -95,12 +95,15 @@ struct GaugeSummary {
 // Where the run spent its time: process CPU seconds (CLOCK_PROCESS_CPUTIME_ID,
 // all threads), per component. A solver that is not built costs nothing and
 // shows 0 exactly. In a coupled run (SPH tied to FE) the tie stepper advances
-// both solvers in one call, so their split is not visible from here: sph and
-// fe are then empty and coupled holds SPH + FE + the transfer.
+// both solvers in one call and times its own calls into each (tie::Coupled::
+// sph_cpu_s, fe_cpu_s): sph and fe are then the solvers' shares of coupled, tie
+// the rest (force transfer, driven-band kinematics), coupled = sph + fe + tie
+// up to the clock's own cost.
 struct ComponentTiming {
-  std::optional<double> sph = 0.0;  // sph::Solver::advance (uncoupled runs)
-  std::optional<double> fe = 0.0;   // fe::Solver::advance (uncoupled runs)
+  std::optional<double> sph = 0.0;  // sph::Solver::advance
+  std::optional<double> fe = 0.0;   // fe::Solver::advance
   double coupled = 0.0;             // tie::Coupled::advance (SPH + FE + tie)
+  double tie = 0.0;                 // coupled runs: coupled minus the solvers' advance
   double setup = 0.0;               // building the solvers, the tie and the gauges
   double step_control = 0.0;        // stable time step, energy bookkeeping
   double gauges = 0.0;              // sampling and interpolating the gauges

@@ -9,6 +9,7 @@
 #include <fmt/core.h>
 
 #include "core/error.hpp"
+#include "sim/cpu_clock.hpp"
 
 namespace hvi::sim::tie {
 
@@ -90,10 +91,20 @@ std::size_t Coupled::steps() const {
 std::size_t Coupled::driven() const {
   return bonds_.size();
 }
+double Coupled::sph_cpu_s() const {
+  return sph_cpu_s_;
+}
+double Coupled::fe_cpu_s() const {
+  return fe_cpu_s_;
+}
+double Coupled::tie_cpu_s() const {
+  return std::max(0.0, advance_cpu_s_ - sph_cpu_s_ - fe_cpu_s_);
+}
 
 void Coupled::advance(double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw NumericalError(fmt::format("tie: step {} got dt = {:g} s", steps_ + 1, dt));
+  CpuScope whole(advance_cpu_s_);
   const std::size_t nb = bonds_.size();
   // 1. SPH forces on the driven band -> nodal forces (partition of unity).
   const std::vector<double> F = sph_.driven_forces();
@@ -115,7 +126,10 @@ void Coupled::advance(double dt) {
     u_n[s] = fe_.displacement(nodes_[s]);
   }
   const double h = 0.5 * (last_dt_ + dt);  // the FE's kick length at t_n
-  fe_.advance(dt);
+  {
+    CpuScope c(fe_cpu_s_);
+    fe_.advance(dt);
+  }
   // The FE's own quadrature of this kick's work, split as the FE splits it: the half
   // with v_{n+1/2} belongs to [t_n, t_{n+1}] and is booked at the next step.
   double w = 0.0, ahead = 0.0;
@@ -146,7 +160,10 @@ void Coupled::advance(double dt) {
   }
   sph_.set_driven_state(pos_, vel_);
   // 3. SPH step; its drift carries the band to X + N u_{n+1}.
-  sph_.advance(dt);
+  {
+    CpuScope c(sph_cpu_s_);
+    sph_.advance(dt);
+  }
   last_dt_ = dt;
   ++steps_;
 }

@@ -73,6 +73,14 @@ class Coupled {
   std::array<double, 3> momentum() const;  // the conserved P of the header, kg m/s
   Energy energy() const;
 
+  // Process CPU seconds (all threads, sim/cpu_clock.hpp) advance() has spent in
+  // sph::Solver::advance, in fe::Solver::advance, and in the rest of advance()
+  // (the tie: force transfer, driven-band kinematics, coupling work). The three
+  // add up to the CPU time of all advance() calls.
+  double sph_cpu_s() const;
+  double fe_cpu_s() const;
+  double tie_cpu_s() const;
+
  private:
   struct Bond {
     std::array<std::size_t, 8> slot{};  // index into nodes_
@@ -88,6 +96,7 @@ class Coupled {
   double coupling_ahead_ = 0.0;  // part of coupling_work_ acting after the FE's energy time
   double last_dt_ = 0.0;
   std::size_t steps_ = 0;
+  double sph_cpu_s_ = 0.0, fe_cpu_s_ = 0.0, advance_cpu_s_ = 0.0;
   // Scratch.
   std::vector<double> pos_, vel_;
   std::vector<std::array<double, 3>> node_f_;
