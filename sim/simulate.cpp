@@ -181,13 +181,9 @@ struct SensorSlot {
   SensorSpec spec;
   Mapped at;
   Source source = Source::none;
-  // FE: the face strain at four points (y +- d, z +- d), d a millionth of an
-  // element. The bilinear face's strain is linear in the other coordinate, so
-  // inside an element their mean is the point value exactly; on an element
-  // edge or node it is the mean of the elements that meet there, not the
-  // one on the +y/+z side (which would move the gauge by up to an element,
-  // i.e. up to 0.18 us of S0 travel at 1 mm).
-  std::vector<fe::GaugeHandle> top, bottom;
+  // FE: the faces meeting at the gauge (on an element edge or node, the mean of
+  // the elements there: fe::GaugeHandle).
+  fe::GaugeHandle top, bottom;
 };
 
 bool inside_sph_region(const Scene& s, double y, double z, double margin) {
@@ -257,20 +253,15 @@ class Gauges {
           m.sph->sample(bottom_x(m), slot.at.y, slot.at.z).valid) {
         slot.source = Source::sph;
       } else if (m.fe) {
-        const auto& g = m.fe->grid();
-        const double d = 1e-6 * std::min(g.hy, g.hz);
-        for (const double sy : {-d, d})
-          for (const double sz : {-d, d}) {
-            try {
-              auto top = m.fe->locate_gauge(q.y_m + sy, q.z_m + sz, fe::Face::top);
-              auto bottom = m.fe->locate_gauge(q.y_m + sy, q.z_m + sz, fe::Face::bottom);
-              slot.top.push_back(top);
-              slot.bottom.push_back(bottom);
-            } catch (const InputError&) {
-              // Off the grid or in the cut-out on this side: the others hold it.
-            }
-          }
-        slot.source = slot.top.empty() ? Source::none : Source::fe;
+        try {
+          // fe::Solver reads a gauge on an element edge or node as the mean of the
+          // elements meeting there.
+          slot.top = m.fe->locate_gauge(q.y_m, q.z_m, fe::Face::top);
+          slot.bottom = m.fe->locate_gauge(q.y_m, q.z_m, fe::Face::bottom);
+          slot.source = Source::fe;
+        } catch (const InputError&) {
+          // Off the FE grid or in its cut-out: not covered.
+        }
       }
       sensors_.push_back(slot);
     }
@@ -303,16 +294,9 @@ class Gauges {
         top = sph_strain(*m.sph, top_x(m), q);
         bottom = sph_strain(*m.sph, bottom_x(m), q);
       } else if (q.source == Source::fe) {
-        const double w = 1.0 / static_cast<double>(q.top.size());
-        for (std::size_t i = 0; i < q.top.size(); ++i) {
-          const auto a = m.fe->strain(q.top[i]), b = m.fe->strain(q.bottom[i]);
-          top[0] += w * a.eps_yy;
-          top[1] += w * a.eps_zz;
-          top[2] += w * a.eps_yz;
-          bottom[0] += w * b.eps_yy;
-          bottom[1] += w * b.eps_zz;
-          bottom[2] += w * b.eps_yz;
-        }
+        const auto a = m.fe->strain(q.top), b = m.fe->strain(q.bottom);
+        top = {a.eps_yy, a.eps_zz, a.eps_yz};
+        bottom = {b.eps_yy, b.eps_zz, b.eps_yz};
       }
       const double dy = q.spec.y_m - scene_.impact.y_m, dz = q.spec.z_m - scene_.impact.z_m;
       for (const auto* f : {&top, &bottom}) {

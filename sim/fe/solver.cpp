@@ -1033,29 +1033,54 @@ std::vector<std::string> Solver::effects() const {
 GaugeHandle Solver::locate_gauge(double y, double z, Face face) const {
   const Impl& s = *impl_;
   const Grid& g = s.g;
+  const double tol = 1e-9;  // of an element: a point on the plate's edge is on the plate
+  // The faces holding (y +- d, z +- d), d a millionth of an element, each once:
+  // one inside an element, those meeting at an edge or node otherwise.
+  const double d = 1e-6 * std::min(g.hy, g.hz);
   GaugeHandle h;
-  if (s.sym_y && y < s.mirror_y) {
-    y = 2.0 * s.mirror_y - y;
-    h.sign_yz = -h.sign_yz;
-  }
-  if (s.sym_z && z < s.mirror_z) {
-    z = 2.0 * s.mirror_z - z;
-    h.sign_yz = -h.sign_yz;
-  }
-  const double ey = (y - g.y0) / g.hy, ez = (z - g.z0) / g.hz;
-  const double tol = 1e-9;
-  if (ey < -tol || ey > g.ny + tol || ez < -tol || ez > g.nz + tol)
-    throw InputError("sensors",
-                     fmt::format("gauge at ({:g}, {:g}) m lies outside the FE plate", y, z));
-  const int j = std::clamp(static_cast<int>(std::floor(ey)), 0, g.ny - 1);
-  const int k = std::clamp(static_cast<int>(std::floor(ez)), 0, g.nz - 1);
-  if (g.has_hole() && g.in_hole(j, k))
+  bool on_grid = false;
+  for (const double sy : {-d, d})
+    for (const double sz : {-d, d}) {
+      // (py, pz) the offset point, (gy, gz) the gauge, both in the modelled part.
+      double py = y + sy, pz = z + sz, gy = y, gz = z;
+      double sign = 1.0;
+      if (s.sym_y && py < s.mirror_y) {
+        py = 2.0 * s.mirror_y - py;
+        gy = 2.0 * s.mirror_y - gy;
+        sign = -sign;
+      }
+      if (s.sym_z && pz < s.mirror_z) {
+        pz = 2.0 * s.mirror_z - pz;
+        gz = 2.0 * s.mirror_z - gz;
+        sign = -sign;
+      }
+      const double ey = (py - g.y0) / g.hy, ez = (pz - g.z0) / g.hz;
+      if (ey < -tol || ey > g.ny + tol || ez < -tol || ez > g.nz + tol) continue;
+      on_grid = true;
+      const int j = std::clamp(static_cast<int>(std::floor(ey)), 0, g.ny - 1);
+      const int k = std::clamp(static_cast<int>(std::floor(ez)), 0, g.nz - 1);
+      if (g.has_hole() && g.in_hole(j, k)) continue;
+      const int i = face == Face::top ? 0 : g.nx;
+      GaugeCell c;
+      c.nodes = {g.node(i, j, k), g.node(i, j, k + 1), g.node(i, j + 1, k),
+                 g.node(i, j + 1, k + 1)};
+      c.eta = std::clamp((gy - g.y0) / g.hy - j, 0.0, 1.0);
+      c.zeta = std::clamp((gz - g.z0) / g.hz - k, 0.0, 1.0);
+      c.sign_yz = sign;
+      // A face and its mirror image count as two (their eps_yz cancel on the plane).
+      const bool seen = std::any_of(h.cells.begin(), h.cells.end(), [&](const GaugeCell& e) {
+        return e.nodes == c.nodes && e.sign_yz == c.sign_yz;
+      });
+      if (!seen) h.cells.push_back(c);
+    }
+  if (h.cells.empty()) {
+    if (!on_grid)
+      throw InputError("sensors",
+                       fmt::format("gauge at ({:g}, {:g}) m lies outside the FE plate", y, z));
     throw InputError("sensors",
                      fmt::format("gauge at ({:g}, {:g}) m lies inside the SPH region", y, z));
-  const int i = face == Face::top ? 0 : g.nx;
-  h.nodes = {g.node(i, j, k), g.node(i, j, k + 1), g.node(i, j + 1, k), g.node(i, j + 1, k + 1)};
-  h.eta = std::clamp(ey - j, 0.0, 1.0);
-  h.zeta = std::clamp(ez - k, 0.0, 1.0);
+  }
+  for (auto& c : h.cells) c.weight = 1.0 / static_cast<double>(h.cells.size());
   return h;
 }
 
@@ -1063,15 +1088,19 @@ SurfaceStrain Solver::strain(const GaugeHandle& h) const {
   const Impl& s = *impl_;
   const double* uy = s.u[1].data();
   const double* uz = s.u[2].data();
-  const auto [n00, n01, n10, n11] = h.nodes;  // (j, k), (j, k+1), (j+1, k), (j+1, k+1)
-  const double e = h.eta, z = h.zeta;
   const double dy = 1.0 / s.g.hy, dz = 1.0 / s.g.hz;
   SurfaceStrain out;
-  out.eps_yy = ((1 - z) * (uy[n10] - uy[n00]) + z * (uy[n11] - uy[n01])) * dy;
-  out.eps_zz = ((1 - e) * (uz[n01] - uz[n00]) + e * (uz[n11] - uz[n10])) * dz;
-  const double duy_dz = ((1 - e) * (uy[n01] - uy[n00]) + e * (uy[n11] - uy[n10])) * dz;
-  const double duz_dy = ((1 - z) * (uz[n10] - uz[n00]) + z * (uz[n11] - uz[n01])) * dy;
-  out.eps_yz = h.sign_yz * 0.5 * (duy_dz + duz_dy);
+  for (const GaugeCell& c : h.cells) {
+    const auto [n00, n01, n10, n11] = c.nodes;  // (j, k), (j, k+1), (j+1, k), (j+1, k+1)
+    const double e = c.eta, z = c.zeta;
+    const double eyy = ((1 - z) * (uy[n10] - uy[n00]) + z * (uy[n11] - uy[n01])) * dy;
+    const double ezz = ((1 - e) * (uz[n01] - uz[n00]) + e * (uz[n11] - uz[n10])) * dz;
+    const double duy_dz = ((1 - e) * (uy[n01] - uy[n00]) + e * (uy[n11] - uy[n10])) * dz;
+    const double duz_dy = ((1 - z) * (uz[n10] - uz[n00]) + z * (uz[n11] - uz[n01])) * dy;
+    out.eps_yy += c.weight * eyy;
+    out.eps_zz += c.weight * ezz;
+    out.eps_yz += c.weight * c.sign_yz * 0.5 * (duy_dz + duz_dy);
+  }
   return out;
 }
 

@@ -121,10 +121,23 @@ struct SurfaceStrain {
 // theta is measured from the z axis. At the source itself, eps_zz.
 double along_path(const SurfaceStrain& s, double y, double z, double y_i, double z_i);
 
-struct GaugeHandle {
+// One element face holding a gauge.
+struct GaugeCell {
   std::array<std::size_t, 4> nodes{};  // face nodes (j,k), (j,k+1), (j+1,k), (j+1,k+1)
-  double eta = 0.0, zeta = 0.0;        // local coordinates in [0, 1] along y and z
+  double eta = 0.0, zeta = 0.0;        // the gauge's local coordinates in [0, 1] along y, z
   double sign_yz = 1.0;                // -1 when sampled at a mirror image across one plane
+  double weight = 0.0;                 // share in the gauge's reading
+};
+
+// A gauge: the element faces meeting at its point, each with the gauge's own
+// local coordinates there. Inside an element that is one face; on an element
+// edge the two on either side, at a node the four around it (fewer where the
+// cut-out or the plate's edge takes some), with equal weights summing to one.
+// Why: the bilinear faces' strains jump across an edge, and taking the +y/+z
+// face alone would move an edge gauge by up to an element (0.18 us of S0
+// travel at 1 mm). On a symmetry plane the faces include the mirror images.
+struct GaugeHandle {
+  std::vector<GaugeCell> cells;
 };
 
 struct Energy {
@@ -185,8 +198,10 @@ class Solver {
   double thickness() const;
 
   SurfaceStrain surface_strain(double y, double z, Face face) const;
-  GaugeHandle locate_gauge(double y, double z, Face face) const;  // InputError off the FE grid
-  SurfaceStrain strain(const GaugeHandle& g) const;
+  // The faces meeting at (y, z) within a millionth of an element (GaugeHandle).
+  // InputError when none is on the FE grid outside the cut-out.
+  GaugeHandle locate_gauge(double y, double z, Face face) const;
+  SurfaceStrain strain(const GaugeHandle& g) const;  // the weighted mean over its faces
 
   // Node state (index from grid().node()); mass 0 for nodes inside the hole.
   std::array<double, 3> displacement(std::size_t node) const;

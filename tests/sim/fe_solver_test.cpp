@@ -290,6 +290,71 @@ TEST(FeSolver, StrainGaugesAndEq15) {
   EXPECT_THROW(s.surface_strain(20e-3, 0.0, Face::top), hvi::InputError);
 }
 
+// A gauge on an element edge (node) reads the mean of the two (four) elements
+// meeting there, not the one on the +y/+z side: a displacement field with a
+// kink along the edge gives each side its own uniform strain.
+TEST(FeSolver, GaugeOnAnElementEdgeOrNodeAveragesTheElementsMeetingThere) {
+  Scene sc = plate(10e-3, 12e-3, 2e-3, 1e-3);  // nodes on whole millimetres
+  Solver s(sc);
+  const double ye = 1e-3, ze = 2e-3;   // a node line along z and one along y
+  const double a = 1e-4, b = -3e-4;    // eps_yy below / above ye
+  const double c = 2e-4, d = 6e-4;     // eps_zz below / above ze
+  const double q = 5e-5, r = -1.5e-4;  // du_z/dy below / above ye
+  auto kink = [](double v, double v0, double below, double above) {
+    return (v < v0 ? below : above) * (v - v0);
+  };
+  s.set_initial_state(
+      [&](double, double y, double z) {
+        return std::array<double, 3>{0.0, kink(y, ye, a, b), kink(z, ze, c, d) + kink(y, ye, q, r)};
+      },
+      {});
+  for (Face f : {Face::top, Face::bottom}) {
+    // Inside an element: that element's own strain.
+    const auto in = s.surface_strain(ye + 0.3e-3, ze - 0.6e-3, f);
+    EXPECT_EQ(s.locate_gauge(ye + 0.3e-3, ze - 0.6e-3, f).cells.size(), 1u);
+    EXPECT_NEAR(in.eps_yy, b, 1e-12);
+    EXPECT_NEAR(in.eps_zz, c, 1e-12);
+    EXPECT_NEAR(in.eps_yz, 0.5 * r, 1e-12);
+    // On the edge y = ye: the mean of the elements on either side of it.
+    const auto edge = s.locate_gauge(ye, ze + 0.4e-3, f);
+    EXPECT_EQ(edge.cells.size(), 2u);
+    const auto e = s.strain(edge);
+    EXPECT_NEAR(e.eps_yy, 0.5 * (a + b), 1e-12);
+    EXPECT_NEAR(e.eps_zz, d, 1e-12);
+    EXPECT_NEAR(e.eps_yz, 0.25 * (q + r), 1e-12);
+    // On the node (ye, ze): the mean of the four elements around it.
+    const auto node = s.locate_gauge(ye, ze, f);
+    EXPECT_EQ(node.cells.size(), 4u);
+    const auto n = s.strain(node);
+    EXPECT_NEAR(n.eps_yy, 0.5 * (a + b), 1e-12);
+    EXPECT_NEAR(n.eps_zz, 0.5 * (c + d), 1e-12);
+    EXPECT_NEAR(n.eps_yz, 0.25 * (q + r), 1e-12);
+  }
+  // On the plate's outer edge only the element inside it holds the gauge.
+  const auto rim = s.locate_gauge(s.grid().y0, ze + 0.4e-3, Face::top);
+  EXPECT_EQ(rim.cells.size(), 1u);
+}
+
+// On a symmetry plane the gauge's faces include their mirror images, so the
+// shear strain normal to the plane, odd about it, reads zero.
+TEST(FeSolver, GaugeOnASymmetryPlaneReadsNoShearAcrossIt) {
+  Scene sc = plate(10e-3, 12e-3, 2e-3, 1e-3);
+  sc.physics.symmetry_y = true;
+  Solver s(sc);
+  s.set_initial_state(
+      [&](double, double y, double z) {
+        return std::array<double, 3>{0.0, 1e-4 * y, -2e-4 * z + 3e-5 * y};
+      },
+      {});
+  const auto on = s.locate_gauge(0.0, 0.4e-3, Face::top);
+  EXPECT_EQ(on.cells.size(), 2u);
+  const auto e = s.strain(on), off = s.surface_strain(0.3e-3, 0.4e-3, Face::top);
+  EXPECT_NEAR(off.eps_yz, 1.5e-5, 1e-12);
+  EXPECT_NEAR(e.eps_yz, 0.0, 1e-12);
+  EXPECT_NEAR(e.eps_yy, 1e-4, 1e-12);
+  EXPECT_NEAR(e.eps_zz, -2e-4, 1e-12);
+}
+
 TEST(FeSolver, CutsTheSphRegionOutAndListsTheTieNodes) {
   Scene sc = plate(20e-3, 30e-3, 2e-3, 1e-3);
   sc.physics.near_field = hvi::sim::NearField::sph;
