@@ -188,6 +188,8 @@ std::vector<Key> make_registry(Pending& pending) {
   add("physics.xsph", Type::boolean, "true or false", boolean(&Scene::physics, &PhysicsSpec::xsph));
   add("physics.xsph_epsilon", Type::number, "an XSPH factor in [0, 1]",
       number(&Scene::physics, &PhysicsSpec::xsph_epsilon));
+  add("physics.kernel_correction", Type::boolean, "true or false",
+      boolean(&Scene::physics, &PhysicsSpec::kernel_correction));
   add("physics.symmetry_y", Type::boolean, "true or false",
       boolean(&Scene::physics, &PhysicsSpec::symmetry_y));
   add("physics.symmetry_z", Type::boolean, "true or false",
@@ -633,6 +635,9 @@ void resolve_and_validate(Scene& s, Context& ctx, const Pending& pending) {
   check(ph.xsph_epsilon >= 0.0 && ph.xsph_epsilon <= 1.0, ctx, "physics.xsph_epsilon",
         "expected epsilon in [0, 1]");
   if (ph.strength == StrengthKind::none && !ctx.has("physics.thermal")) ph.thermal = false;
+  check(
+      !ph.kernel_correction || ph.strength != StrengthKind::none || ph.near_field != NearField::sph,
+      ctx, "physics.kernel_correction", "needs a strength model (physics.strength)");
 
   // Time.
   auto& tm = s.time;
@@ -767,6 +772,7 @@ std::vector<std::string> effects(const Scene& s) {
       out.emplace_back("artificial_viscosity");
     if (ph.artificial_stress > 0.0) out.emplace_back("artificial_stress");
     if (ph.xsph) out.emplace_back("xsph");
+    if (ph.kernel_correction) out.emplace_back("kernel_correction");
   } else {
     out.emplace_back("linear_elastic");
   }

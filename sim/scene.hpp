@@ -68,6 +68,10 @@ struct PhysicsSpec {
   double artificial_stress = 0.3;  // Monaghan epsilon; 0 switches it off
   bool xsph = false;
   double xsph_epsilon = 0.5;
+  // SPH: first-order kernel-gradient correction (Bonet & Lok) of the stress
+  // divergence, velocity gradient and density rate; restores the stiffness
+  // of particles whose kernel a free face or the tie band cuts.
+  bool kernel_correction = false;
   bool symmetry_y = true;         // mirror plane y = impact.y_m (half model)
   bool symmetry_z = false;        // mirror plane z = impact.z_m (quarter model, normal impact)
   bool lateral_periodic = false;  // flyer plate: the column's side faces are symmetry planes

@@ -16,6 +16,12 @@
 // g_ij = grad_i W(x_i - x_j). Swapping i and j negates g and v and leaves T
 // unchanged, so the two sides of a pair evaluate bit-identical |terms| and
 // momentum is conserved to the round-off of the sums.
+// With the kernel-gradient correction (template KC, docs/sph.md) the stress
+// term sigma_i/rho_i^2 g_ij becomes C_i g_ij, C_i = sigma_i/rho_i^2 B_i, with
+// B_i = M_i^-1 and M_i = sum_j V_j (x_j - x_i) (x) g_ij (moments_cell below):
+// still antisymmetric per pair, so momentum and (through the pair work in de)
+// energy stay conserved, and L_i B_i is exact for a linear velocity field even
+// where the kernel is cut by a free face.
 #include <immintrin.h>
 #include <algorithm>
 #include <cmath>
@@ -38,8 +44,10 @@ struct SlotData {
   const double* m;
   const double* rho;
   const double* c;
-  const double* vol;   // m / rho
-  const double* a[6];  // sigma / rho^2 (strength) or a[0] = -p / rho^2
+  const double* vol;  // m / rho
+  // sigma / rho^2 (strength, xx yy zz xy xz yz) or a[0] = -p / rho^2; with the
+  // kernel correction C = sigma / rho^2 B, row-major, 9 components.
+  const double* a[9];
   const double* r[6];  // artificial stress / rho^2, same layout
   const std::uint8_t* ghost;
   const std::uint32_t* order;  // slot -> particle (>= n: ghost)
@@ -166,20 +174,12 @@ using Row = std::pair<std::size_t, std::size_t>;
   return cnt;
 }
 
-template <Isa I, bool Str, bool AS, bool XS>
-[[gnu::always_inline]] inline void gather_cell(const PassContext& ctx, std::size_t c, Scratch& nb) {
-  const CellGrid& g = ctx.g;
-  const SlotData& D = ctx.d;
-  const PairConstants& K = ctx.k;
-  const std::size_t b0 = g.cell_start[c], b1 = g.cell_start[c + 1];
-  bool any_real = false;
-  for (std::size_t i = b0; i < b1; ++i) any_real |= D.ghost[i] == 0;
-  if (!any_real) return;
-
+// The rows of cells within +-2 cells of occupied cell c (the 2h support with
+// cells of h), and room in nb for all of their slots.
+inline int stencil_rows(const CellGrid& g, std::size_t c, Row* rows, Scratch& nb) {
   const auto key = static_cast<std::int64_t>(g.cell_key[c]);
   const std::int64_t cx = key % g.ncx, cy = (key / g.ncx) % g.ncy, cz = key / (g.ncx * g.ncy);
   const std::int64_t x0 = std::max<std::int64_t>(cx - 2, 0), x1 = std::min(cx + 2, g.ncx - 1);
-  Row rows[25];
   int nr = 0;
   std::size_t span = 0;
   for (std::int64_t dz = -2; dz <= 2; ++dz)
@@ -194,6 +194,21 @@ template <Isa I, bool Str, bool AS, bool XS>
     nb.list.resize(2 * span + 64);
     nb.r2.resize(2 * span + 64);
   }
+  return nr;
+}
+
+template <Isa I, bool Str, bool AS, bool XS, bool KC>
+[[gnu::always_inline]] inline void gather_cell(const PassContext& ctx, std::size_t c, Scratch& nb) {
+  const CellGrid& g = ctx.g;
+  const SlotData& D = ctx.d;
+  const PairConstants& K = ctx.k;
+  const std::size_t b0 = g.cell_start[c], b1 = g.cell_start[c + 1];
+  bool any_real = false;
+  for (std::size_t i = b0; i < b1; ++i) any_real |= D.ghost[i] == 0;
+  if (!any_real) return;
+
+  Row rows[25];
+  const int nr = stencil_rows(g, c, rows, nb);
   std::uint64_t* __restrict list = nb.list.data();
   double* __restrict R2buf = nb.r2.data();
 
@@ -219,6 +234,10 @@ template <Isa I, bool Str, bool AS, bool XS>
   const double* __restrict R3 = D.r[3];
   const double* __restrict R4 = D.r[4];
   const double* __restrict R5 = D.r[5];
+  // KC: the nine components of C (A3..A5 above are then C_xy, C_xz, C_yx).
+  const double* __restrict A6 = D.a[6];
+  const double* __restrict A7 = D.a[7];
+  const double* __restrict A8 = D.a[8];
   const double h = K.h, ih = K.ih, s2 = K.s2, kn = K.kn, gq1 = K.gq1, gq2 = K.gq2, eta2 = K.eta2,
                alpha = K.alpha, beta = K.beta, iwdx = K.inv_w_dx;
 
@@ -250,10 +269,12 @@ template <Isa I, bool Str, bool AS, bool XS>
     const double vxi = VX[i], vyi = VY[i], vzi = VZ[i], rhoi = RHO[i], ci = C[i];
     const double ai0 = A0[i], ri0 = R0[i];
     double ai1 = 0, ai2 = 0, ai3 = 0, ai4 = 0, ai5 = 0, ri1 = 0, ri2 = 0, ri3 = 0, ri4 = 0, ri5 = 0;
+    double ai6 = 0, ai7 = 0, ai8 = 0;
     if constexpr (Str) {
       ai1 = A1[i], ai2 = A2[i], ai3 = A3[i], ai4 = A4[i], ai5 = A5[i];
       ri1 = R1[i], ri2 = R2[i], ri3 = R3[i], ri4 = R4[i], ri5 = R5[i];
     }
+    if constexpr (KC) ai6 = A6[i], ai7 = A7[i], ai8 = A8[i];
     double s_rho = 0, s_x = 0, s_y = 0, s_z = 0, s_e = 0, s_mu = 0, s_v2 = 0;
     double l0 = 0, l1 = 0, l2 = 0, l3 = 0, l4 = 0, l5 = 0, l6 = 0, l7 = 0, l8 = 0;
     double x_x = 0, x_y = 0, x_z = 0;
@@ -291,7 +312,22 @@ template <Isa I, bool Str, bool AS, bool XS>
       const double v2 = vx * vx + vy * vy + vz * vz;
       s_v2 = s_v2 > v2 ? s_v2 : v2;
       double tx, ty, tz;
-      if constexpr (Str) {
+      if constexpr (KC) {
+        // Corrected stress term (C_i + C_j) g; viscosity and artificial stress
+        // keep the plain gradient.
+        double t0 = -pi_ij, t1 = -pi_ij, t2 = -pi_ij, t3 = 0.0, t4 = 0.0, t5 = 0.0;
+        if constexpr (AS) {
+          const double fr = w * iwdx, f4 = (fr * fr) * (fr * fr);
+          t0 += f4 * (ri0 + R0[j]), t1 += f4 * (ri1 + R1[j]), t2 += f4 * (ri2 + R2[j]);
+          t3 += f4 * (ri3 + R3[j]), t4 += f4 * (ri4 + R4[j]), t5 += f4 * (ri5 + R5[j]);
+        }
+        tx = t0 * gx + t3 * gy + t4 * gz + (ai0 + A0[j]) * gx + (ai1 + A1[j]) * gy +
+             (ai2 + A2[j]) * gz;
+        ty = t3 * gx + t1 * gy + t5 * gz + (ai3 + A3[j]) * gx + (ai4 + A4[j]) * gy +
+             (ai5 + A5[j]) * gz;
+        tz = t4 * gx + t5 * gy + t2 * gz + (ai6 + A6[j]) * gx + (ai7 + A7[j]) * gy +
+             (ai8 + A8[j]) * gz;
+      } else if constexpr (Str) {
         double t0 = ai0 + A0[j], t1 = ai1 + A1[j], t2 = ai2 + A2[j];
         double t3 = ai3 + A3[j], t4 = ai4 + A4[j], t5 = ai5 + A5[j];
         if constexpr (AS) {
@@ -343,6 +379,58 @@ template <Isa I, bool Str, bool AS, bool XS>
   }
 }
 
+// Kernel moments of the real particles of cell c: M_i = sum_j V_j (x_j - x_i)
+// (x) g_ij = -sum_j V_j (1/r dW/dr) r_ij (x) r_ij, symmetric (xx yy zz xy xz
+// yz, 6 per particle in out), the identity in the bulk of a regular lattice.
+template <Isa I>
+[[gnu::always_inline]] inline void moments_cell(const PassContext& ctx, std::size_t c, Scratch& nb,
+                                                double* out) {
+  const CellGrid& g = ctx.g;
+  const SlotData& D = ctx.d;
+  const PairConstants& K = ctx.k;
+  const std::size_t b0 = g.cell_start[c], b1 = g.cell_start[c + 1];
+  bool any_real = false;
+  for (std::size_t i = b0; i < b1; ++i) any_real |= D.ghost[i] == 0;
+  if (!any_real) return;
+  Row rows[25];
+  const int nr = stencil_rows(g, c, rows, nb);
+  std::uint64_t* __restrict list = nb.list.data();
+  double* __restrict R2buf = nb.r2.data();
+  const double* __restrict X = D.x;
+  const double* __restrict Y = D.y;
+  const double* __restrict Z = D.z;
+  const double* __restrict VOL = D.vol;
+  const double ih = K.ih, s2 = K.s2, gq1 = K.gq1, gq2 = K.gq2;
+  for (std::size_t i = b0; i < b1; ++i) {
+    if (D.ghost[i]) continue;
+    const double xi = X[i], yi = Y[i], zi = Z[i];
+    std::size_t cnt;
+    if constexpr (I == Isa::avx512)
+      cnt = candidates_avx512(X, Y, Z, rows, nr, i, xi, yi, zi, s2, list, R2buf);
+    else
+      cnt = candidates_scalar(X, Y, Z, rows, nr, i, xi, yi, zi, s2, list, R2buf);
+    constexpr std::size_t vw = I == Isa::avx512 ? 8 : I == Isa::avx2 ? 4 : 2;
+    for (; cnt % vw != 0; ++cnt) list[cnt] = i, R2buf[cnt] = s2;
+    const std::size_t nvec = cnt / vw;
+    double mxx = 0, myy = 0, mzz = 0, mxy = 0, mxz = 0, myz = 0;
+#pragma omp simd reduction(+ : mxx, myy, mzz, mxy, mxz, myz)
+    for (std::size_t n = 0; n < nvec * vw; ++n) {
+      const std::uint64_t j = list[n];
+      const double dxx = xi - X[j], dyy = yi - Y[j], dzz = zi - Z[j];
+      const double rr = std::sqrt(R2buf[n]);
+      const double q = rr * ih, tq = 2.0 - q;
+      const double m_in = q < 1.0 ? 1.0 : 0.0, m_out = 1.0 - m_in;
+      const double rs = rr > 1e-300 ? rr : 1e-300;
+      const double f = m_in * (gq1 * (-2.0 + 1.5 * q)) + m_out * (gq2 * tq * tq / rs);
+      const double vf = -VOL[j] * f;
+      mxx += vf * dxx * dxx, myy += vf * dyy * dyy, mzz += vf * dzz * dzz;
+      mxy += vf * dxx * dyy, mxz += vf * dxx * dzz, myz += vf * dyy * dzz;
+    }
+    double* o = out + 6 * D.order[i];
+    o[0] = mxx, o[1] = myy, o[2] = mzz, o[3] = mxy, o[4] = mxz, o[5] = myz;
+  }
+}
+
 // The same body compiled for AVX-512, AVX2+FMA and the baseline ISA. The
 // solver calls gather_cell_avx2 where AVX2 is available; that clone hands the
 // cell on to the AVX-512 one where the CPU and OS support it.
@@ -351,20 +439,34 @@ inline bool have_avx512() {
                          __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
   return ok;
 }
-template <bool Str, bool AS, bool XS>
+template <bool Str, bool AS, bool XS, bool KC>
 [[gnu::target(HVI_SPH_AVX512)]] void gather_cell_avx512(const PassContext& ctx, std::size_t c,
                                                         Scratch& nb) {
-  gather_cell<Isa::avx512, Str, AS, XS>(ctx, c, nb);
+  gather_cell<Isa::avx512, Str, AS, XS, KC>(ctx, c, nb);
 }
-template <bool Str, bool AS, bool XS>
+template <bool Str, bool AS, bool XS, bool KC>
 [[gnu::target("avx2,fma")]] void gather_cell_avx2(const PassContext& ctx, std::size_t c,
                                                   Scratch& nb) {
-  if (have_avx512()) return gather_cell_avx512<Str, AS, XS>(ctx, c, nb);
-  gather_cell<Isa::avx2, Str, AS, XS>(ctx, c, nb);
+  if (have_avx512()) return gather_cell_avx512<Str, AS, XS, KC>(ctx, c, nb);
+  gather_cell<Isa::avx2, Str, AS, XS, KC>(ctx, c, nb);
 }
-template <bool Str, bool AS, bool XS>
+template <bool Str, bool AS, bool XS, bool KC>
 void gather_cell_base(const PassContext& ctx, std::size_t c, Scratch& nb) {
-  gather_cell<Isa::base, Str, AS, XS>(ctx, c, nb);
+  gather_cell<Isa::base, Str, AS, XS, KC>(ctx, c, nb);
+}
+
+[[gnu::target(HVI_SPH_AVX512)]] inline void moments_cell_avx512(const PassContext& ctx,
+                                                                std::size_t c, Scratch& nb,
+                                                                double* out) {
+  moments_cell<Isa::avx512>(ctx, c, nb, out);
+}
+[[gnu::target("avx2,fma")]] inline void moments_cell_avx2(const PassContext& ctx, std::size_t c,
+                                                          Scratch& nb, double* out) {
+  if (have_avx512()) return moments_cell_avx512(ctx, c, nb, out);
+  moments_cell<Isa::avx2>(ctx, c, nb, out);
+}
+inline void moments_cell_base(const PassContext& ctx, std::size_t c, Scratch& nb, double* out) {
+  moments_cell<Isa::base>(ctx, c, nb, out);
 }
 
 inline bool have_avx2() {

@@ -281,8 +281,13 @@ class Solver::Impl {
   std::vector<double> sx, sy, sz;  // sorted positions
   // Neighbour data per sorted slot (structure of arrays, see pair_kernel.hpp).
   std::vector<double> svx, svy, svz, sm, srho, ssnd, svol;
-  std::array<std::vector<double>, 6> sa, sr;
+  std::array<std::vector<double>, 9> sa;  // 6 (sigma / rho^2) or 9 (C, kernel correction)
+  std::array<std::vector<double>, 6> sr;
   std::vector<std::uint8_t> sghost;
+  // Kernel-gradient correction (physics.kernel_correction): kernel moments M
+  // and B = M^-1 (eigenvalues of M floored), 6 per particle, symmetric.
+  bool kernel_correction = false;
+  std::vector<double> kmom, kinv;
   std::vector<std::uint32_t> cursor;
   std::vector<detail::Scratch> nb_lists;  // per thread, neighbour lists
 
@@ -323,8 +328,12 @@ class Solver::Impl {
   void build_cells();
   template <bool Str>
   void pack();
-  template <bool Str, bool AS, bool XS>
+  template <bool Str, bool AS, bool XS, bool KC>
   void pair_pass();
+  template <bool AS, bool XS>
+  void pair_pass_corrected();
+  detail::PassContext pass_context();
+  void correct_kernel();
   void half_kick(double half, bool with_s);
   void drift(double dt);
   void check_state() const;
@@ -529,6 +538,9 @@ Solver::Impl::Impl(const Scene& sc, const SolverOptions& options)
   alpha = sc.physics.viscosity_alpha;
   beta = sc.physics.viscosity_beta;
   eps_as = sc.physics.artificial_stress;
+  kernel_correction = sc.physics.kernel_correction;
+  if (kernel_correction && sc.physics.strength == StrengthKind::none)
+    throw InputError("physics.kernel_correction", "needs a strength model (physics.strength)");
   xsph = sc.physics.xsph;
   eps_xsph = sc.physics.xsph_epsilon;
   inv_w_dx = 1.0 / models::CubicSpline3D{h}.w(dx);
@@ -733,19 +745,15 @@ void Solver::Impl::pack() {
 // Gather over the occupied cells (pair_kernel.hpp). Every particle's rates are
 // written by one thread only, so the schedule can be dynamic (a loaded machine
 // deschedules threads unevenly) and the results still do not depend on it.
-template <bool Str, bool AS, bool XS>
-void Solver::Impl::pair_pass() {
-  const std::size_t nc = cell_key.size();
+detail::PassContext Solver::Impl::pass_context() {
   detail::PassContext ctx{};
   ctx.n = P.size();
   auto& d = ctx.d;
   d.x = sx.data(), d.y = sy.data(), d.z = sz.data();
   d.vx = svx.data(), d.vy = svy.data(), d.vz = svz.data();
   d.m = sm.data(), d.rho = srho.data(), d.c = ssnd.data(), d.vol = svol.data();
-  for (int c = 0; c < 6; ++c) {
-    d.a[c] = sa[c].empty() ? nullptr : sa[c].data();
-    d.r[c] = sr[c].empty() ? nullptr : sr[c].data();
-  }
+  for (int c = 0; c < 9; ++c) d.a[c] = sa[c].empty() ? nullptr : sa[c].data();
+  for (int c = 0; c < 6; ++c) d.r[c] = sr[c].empty() ? nullptr : sr[c].data();
   d.ghost = sghost.data();
   d.order = order.data();
   auto& g = ctx.g;
@@ -753,7 +761,7 @@ void Solver::Impl::pair_pass() {
   g.grid_first = grid_first.data();
   g.cell_key = cell_key.data();
   g.cell_start = cell_start.data();
-  g.ncells = nc;
+  g.ncells = cell_key.size();
   g.ncx = static_cast<std::int64_t>(ncx);
   g.ncy = static_cast<std::int64_t>(ncy);
   g.ncz = static_cast<std::int64_t>(ncz);
@@ -767,6 +775,13 @@ void Solver::Impl::pair_pass() {
   o.de = de.data(), o.L = L.data();
   o.xs_x = xs_x.data(), o.xs_y = xs_y.data(), o.xs_z = xs_z.data();
   o.signal = dt_signal.data(), o.eps_xsph = eps_xsph;
+  return ctx;
+}
+
+template <bool Str, bool AS, bool XS, bool KC>
+void Solver::Impl::pair_pass() {
+  const std::size_t nc = cell_key.size();
+  const detail::PassContext ctx = pass_context();
   const bool simd = detail::have_avx2();
 #pragma omp parallel num_threads(threads)
   {
@@ -774,10 +789,94 @@ void Solver::Impl::pair_pass() {
 #pragma omp for schedule(dynamic, 32)
     for (std::size_t c = 0; c < nc; ++c) {
       if (simd)
-        detail::gather_cell_avx2<Str, AS, XS>(ctx, c, nb);
+        detail::gather_cell_avx2<Str, AS, XS, KC>(ctx, c, nb);
       else
-        detail::gather_cell_base<Str, AS, XS>(ctx, c, nb);
+        detail::gather_cell_base<Str, AS, XS, KC>(ctx, c, nb);
     }
+  }
+}
+
+// The corrected pass (strength models only): kernel moments, B, C = sigma /
+// rho^2 B per slot, the pair pass, then L <- L B and drho = -rho tr(L B), so
+// that the density follows the same corrected divergence whose pressure work
+// the pair forces do (energy stays conserved through de).
+template <bool AS, bool XS>
+void Solver::Impl::pair_pass_corrected() {
+  correct_kernel();
+  pair_pass<true, AS, XS, true>();
+  const std::size_t n = P.size();
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* b = &kinv[6 * i];
+    const double B[9] = {b[0], b[3], b[4], b[3], b[1], b[5], b[4], b[5], b[2]};
+    double* l = &L[9 * i];
+    double c[9];
+    for (int r = 0; r < 3; ++r)
+      for (int q = 0; q < 3; ++q)
+        c[3 * r + q] = l[3 * r] * B[q] + l[3 * r + 1] * B[3 + q] + l[3 * r + 2] * B[6 + q];
+    for (int k = 0; k < 9; ++k) l[k] = c[k];
+    drho[i] = -prho[i] * (c[0] + c[4] + c[8]);
+  }
+}
+
+// Kernel moments M_i, B_i = M_i^-1 with the eigenvalues of M floored at
+// kMomentFloor (a particle with few neighbours -- a corner, a fragment -- would
+// otherwise amplify its stress without bound; B is then at most 1/floor), and
+// the slots' C = (sigma / rho^2) B, mirrored for ghosts like a tensor.
+void Solver::Impl::correct_kernel() {
+  constexpr double kMomentFloor = 0.6;
+  const std::size_t n = P.size(), ns = nslots(), nc = cell_key.size();
+  kmom.assign(6 * n, 0.0);
+  kinv.resize(6 * n);
+  {
+    const detail::PassContext ctx = pass_context();
+    const bool simd = detail::have_avx2();
+    double* out = kmom.data();
+#pragma omp parallel num_threads(threads)
+    {
+      auto& nb = nb_lists[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(dynamic, 32)
+      for (std::size_t c = 0; c < nc; ++c) {
+        if (simd)
+          detail::moments_cell_avx2(ctx, c, nb, out);
+        else
+          detail::moments_cell_base(ctx, c, nb, out);
+      }
+    }
+  }
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double* b = &kinv[6 * i];
+    // A driven particle's kernel is cut by the tie, not by a free face: the FE
+    // beyond carries the stiffness its missing neighbours would.
+    if (driven_active && is_driven[i]) {
+      b[0] = b[1] = b[2] = 1.0, b[3] = b[4] = b[5] = 0.0;
+      continue;
+    }
+    const double* m = &kmom[6 * i];
+    Eigen::Matrix3d M;
+    M << m[0], m[3], m[4], m[3], m[1], m[5], m[4], m[5], m[2];
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(M);
+    const Eigen::Vector3d inv = es.eigenvalues().cwiseMax(kMomentFloor).cwiseInverse();
+    const Eigen::Matrix3d B = es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
+    b[0] = B(0, 0), b[1] = B(1, 1), b[2] = B(2, 2), b[3] = B(0, 1), b[4] = B(0, 2), b[5] = B(1, 2);
+  }
+  for (int c = 0; c < 9; ++c) sa[c].resize(ns);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t k = 0; k < ns; ++k) {
+    const std::size_t s = order[k];
+    const std::size_t i = s < n ? s : g_src[s - n];
+    const double f[3] = {1.0, s >= n ? g_sy[s - n] : 1.0, s >= n ? g_sz[s - n] : 1.0};
+    const double ir2 = 1.0 / (prho[i] * prho[i]);
+    const double A[9] = {psig[XX][i], psig[XY][i], psig[XZ][i], psig[XY][i], psig[YY][i],
+                         psig[YZ][i], psig[XZ][i], psig[YZ][i], psig[ZZ][i]};
+    const double* b = &kinv[6 * i];
+    const double B[9] = {b[0], b[3], b[4], b[3], b[1], b[5], b[4], b[5], b[2]};
+    for (int r = 0; r < 3; ++r)
+      for (int q = 0; q < 3; ++q)
+        sa[3 * r + q][k] = f[r] * f[q] * ir2 *
+                           (A[3 * r] * B[q] + A[3 * r + 1] * B[3 + q] + A[3 * r + 2] * B[6 + q]);
   }
 }
 
@@ -954,14 +1053,28 @@ void Solver::Impl::evaluate(const M& m, double half) {
   build_cells();
   pack<kStr>();
   const bool as = eps_as > 0;
-  if (as && xsph)
-    pair_pass<kStr, true, true>();
-  else if (as)
-    pair_pass<kStr, true, false>();
-  else if (xsph)
-    pair_pass<kStr, false, true>();
-  else
-    pair_pass<kStr, false, false>();
+  if constexpr (kStr) {
+    if (kernel_correction) {
+      if (as && xsph)
+        pair_pass_corrected<true, true>();
+      else if (as)
+        pair_pass_corrected<true, false>();
+      else if (xsph)
+        pair_pass_corrected<false, true>();
+      else
+        pair_pass_corrected<false, false>();
+    }
+  }
+  if (!kStr || !kernel_correction) {
+    if (as && xsph)
+      pair_pass<kStr, true, true, false>();
+    else if (as)
+      pair_pass<kStr, true, false, false>();
+    else if (xsph)
+      pair_pass<kStr, false, true, false>();
+    else
+      pair_pass<kStr, false, false, false>();
+  }
   if constexpr (kStr) {
     const std::size_t n = P.size();
 #pragma omp parallel for num_threads(threads) schedule(static)
@@ -1240,6 +1353,7 @@ std::vector<std::string> Solver::effects() const {
   if (impl_->alpha > 0 || impl_->beta > 0) e.push_back("artificial_viscosity");
   if (impl_->eps_as > 0) e.push_back("artificial_stress");
   if (impl_->xsph) e.push_back("xsph");
+  if (impl_->kernel_correction) e.push_back("kernel_correction");
   if (sc.physics.symmetry_y) e.push_back("symmetry_y");
   if (sc.physics.symmetry_z) e.push_back("symmetry_z");
   if (sc.physics.lateral_periodic) e.push_back("lateral_periodic");

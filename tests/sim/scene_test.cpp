@@ -180,6 +180,9 @@ TEST(Scene, BadOverridesNameTheKey) {
   expect_error(p, {"sensors.P9.y_m=0.1"}, {"P9"});
   expect_error(p, {"target.failure_stress_pa=-1"}, {"--set target.failure_stress_pa", "> 0"});
   expect_error(p, {"projectile.failure_stress_pa=0"}, {"projectile.failure_stress_pa", "> 0"});
+  expect_error(p, {"physics.kernel_correction=true", "physics.strength=none"},
+               {"physics.kernel_correction", "strength"});
+  expect_error(p, {"physics.kernel_correction=yes"}, {"physics.kernel_correction", "boolean"});
 }
 
 TEST(Scene, BadDecksNameFileLineAndKey) {

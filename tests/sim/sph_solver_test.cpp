@@ -186,6 +186,97 @@ TEST(SphWaves, ElasticPulseTravelsAtTheLongitudinalSpeed) {
   EXPECT_NEAR(c / cl, 1.0, 0.02) << "measured " << c << " m/s, cL " << cl << " m/s";
 }
 
+// A thin free bar (3 x 3 particles in section, no lateral planes): every
+// particle is within 2h of a free face, where the plain kernel gradient
+// under-estimates the strain rate and the stress divergence. With the kernel
+// correction (physics.kernel_correction) the front runs at the bar speed
+// sqrt(E / rho) (the pulse is 10 x longer than the section is wide).
+double thin_bar_front_speed(bool corrected, double* bar_speed) {
+  Scene sc;
+  sc.projectile.material = mat("al2024");
+  sc.target.material = mat("al2024");
+  sc.projectile.shape = Shape::slab;
+  sc.projectile.thickness_m = 0.004;
+  sc.projectile.velocity_m_s = 1.0;
+  sc.target.size_y_m = 0.0006;
+  sc.target.size_z_m = 0.0006;
+  sc.target.thickness_m = 0.016;
+  sc.resolution.sph_spacing_m = 0.0002;
+  sc.physics.far_field = FarField::none;
+  sc.physics.eos = EosKind::linear;
+  sc.physics.strength = StrengthKind::elastic_plastic;
+  sc.physics.failure = FailureKind::none;
+  sc.physics.thermal = false;
+  sc.physics.symmetry_y = false;
+  sc.physics.symmetry_z = false;
+  sc.physics.kernel_correction = corrected;
+  sph::SolverOptions opt;
+  opt.gap_spacings = 0.0;
+  sph::Solver s(sc, opt);
+  const auto& m = sc.target.material;
+  const double K = m.bulk_modulus_pa(), G = m.shear_modulus_pa;
+  *bar_speed = std::sqrt(9.0 * K * G / (3.0 * K + G) / m.density_kg_m3);
+  // Mean axial velocity of the particles in a slice one spacing thick at x.
+  const auto& P = s.particles();
+  auto slice_v = [&](double x) {
+    double v = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.material[i] == 1 && std::abs(P.x[i] - x) < 0.5 * s.spacing()) v += P.vx[i], ++n;
+    return n ? v / n : 0.0;
+  };
+  const double xa = s.front_face_x() + 0.003, xb = s.front_face_x() + 0.011;
+  double ta = -1, tb = -1, va = 0, vb = 0, tprev = 0;
+  while (s.time() < 3e-6 && tb < 0) {
+    s.advance(s.stable_dt());
+    const double a = slice_v(xa), b = slice_v(xb);
+    if (ta < 0 && a >= 0.25) ta = tprev + (s.time() - tprev) * (0.25 - va) / (a - va);
+    if (tb < 0 && b >= 0.25) tb = tprev + (s.time() - tprev) * (0.25 - vb) / (b - vb);
+    va = a, vb = b, tprev = s.time();
+  }
+  return ta > 0 && tb > 0 ? (xb - xa) / (tb - ta) : 0.0;
+}
+
+TEST(SphKernelCorrection, ThinFreeBarRunsAtTheBarSpeed) {
+  double cb = 0.0;
+  const double plain = thin_bar_front_speed(false, &cb);
+  const double corrected = thin_bar_front_speed(true, &cb);
+  std::printf("thin bar front: plain %.0f m/s, corrected %.0f m/s, bar speed %.0f m/s\n", plain,
+              corrected, cb);
+  EXPECT_NEAR(corrected / cb, 1.0, 0.03);
+  EXPECT_LT(plain / cb, 0.95);  // the deficit the correction removes
+}
+
+TEST(SphKernelCorrection, ConservesMomentumAndEnergyInACollision) {
+  Scene sc = two_blocks(2000.0, StrengthKind::steinberg_guinan);
+  sc.physics.kernel_correction = true;
+  sph::Solver s(sc);
+  const auto m0 = momentum(s.particles());
+  const double scale = std::hypot(m0[0], m0[1], m0[2]);
+  const double e0 = s.energy().total_j();
+  double emax = 0;
+  for (int k = 0; k < 150; ++k) {
+    s.advance(s.stable_dt());
+    emax = std::max(emax, std::abs(s.energy().total_j() - e0));
+  }
+  const auto m1 = momentum(s.particles());
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(m1[a], m0[a], 1e-12 * scale) << a;
+  EXPECT_LT(emax / e0, 1e-2);
+  EXPECT_GT(s.energy().internal_j, 0.05 * e0);
+  EXPECT_TRUE(all_finite(s.particles()));
+}
+
+TEST(SphKernelCorrection, NeedsAStrengthModel) {
+  Scene sc = two_blocks(2000.0, StrengthKind::none);
+  sc.physics.kernel_correction = true;
+  try {
+    sph::Solver s(sc);
+    FAIL() << "expected InputError";
+  } catch (const hvi::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("physics.kernel_correction"), std::string::npos);
+  }
+}
+
 TEST(SphConservation, MomentumInATwoBlockCollision) {
   sph::Solver s(two_blocks(3000.0, StrengthKind::steinberg_guinan));
   const auto m0 = momentum(s.particles());
@@ -260,6 +351,14 @@ TEST(SphHardCases, HypervelocityNormalImpacts) {
     Scene sc = impact_scene(v, 0.001, 0.0008, 0.0001, 0.003);
     run_hard_case(sc, 0.25e-6, v > 1e4 ? "12 km/s" : "8 km/s");
   }
+}
+
+// The correction in the hardest regime: fragments and lone particles (their
+// kernel moments are floored) must not blow up.
+TEST(SphHardCases, HypervelocityImpactWithTheKernelCorrection) {
+  Scene sc = impact_scene(12000.0, 0.001, 0.0008, 0.0001, 0.003);
+  sc.physics.kernel_correction = true;
+  run_hard_case(sc, 0.25e-6, "12 km/s, kernel correction");
 }
 
 TEST(SphHardCases, GrazingImpactAt75Degrees) {

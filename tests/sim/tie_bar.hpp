@@ -33,8 +33,9 @@ struct BarResult {
 
 // fe_speed_scale scales the FE's wave speeds (K and G by its square, same
 // density): a diagnostic that matches the FE strip to the slower SPH strip.
+// kernel_correction: the SPH strip with physics.kernel_correction.
 inline BarResult plane_pulse_bar(double dx, double el, double w, double t,
-                                 double fe_speed_scale = 1.0) {
+                                 double fe_speed_scale = 1.0, bool kernel_correction = false) {
   Scene s;
   s.target.material = hvi::load_material("al2024");
   s.projectile.material = hvi::load_material("al1100");
@@ -61,6 +62,7 @@ inline BarResult plane_pulse_bar(double dx, double el, double w, double t,
   s.physics.artificial_stress = 0.0;
   s.physics.symmetry_y = false;
   s.physics.symmetry_z = false;
+  s.physics.kernel_correction = kernel_correction;
   sph::SolverOptions so;
   so.gap_spacings = 60.0;
   sph::Solver sph(s, so);

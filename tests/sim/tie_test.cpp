@@ -183,4 +183,23 @@ TEST(Tie, PlanePulseThroughATiedBarReflectionTransmissionAndStability) {
   EXPECT_LT(b.de_rel, 0.03);  // measured 1.5e-2
 }
 
+// The "< 5 %": with the kernel correction the SPH strip carries the
+// FE strip's speed, and at 0.25 mm particles and elements (8 layers) the
+// tied interface reflects 4.7 % of the pulse's amplitude.
+TEST(Tie, PlanePulseReflectsUnderFivePercentWithTheKernelCorrection) {
+  const BarResult b = plane_pulse_bar(0.25e-3, 0.25e-3, 3e-3, 2e-3, 1.0, true);
+  std::printf(
+      "tie bar, kernel correction: %zu steps, reflected %.2f %%, transmitted %.3f, SPH delay "
+      "%.3f us, max |dP| %.1e of sum m|v|, max |dE|/E %.2e\n",
+      b.steps, 100 * b.reflected / b.incident, b.transmitted, b.delay_s * 1e6, b.dp_rel, b.de_rel);
+  EXPECT_DOUBLE_EQ(b.dt_ratio, 1.0);
+  EXPECT_LT(b.early / b.incident, 2e-3);
+  EXPECT_GT(b.reflected / b.incident, 0.005);
+  EXPECT_LT(b.reflected / b.incident, 0.05);  // measured 4.72 %
+  EXPECT_NEAR(b.transmitted, 1.0, 0.02);      // measured 1.002
+  EXPECT_LT(std::abs(b.delay_s), 0.05e-6);    // measured 0.015 us over 20 mm (plain: 0.40 us)
+  EXPECT_LT(b.dp_rel, 1e-11);
+  EXPECT_LT(b.de_rel, 0.03);  // measured 1.0e-2
+}
+
 }  // namespace
