@@ -856,10 +856,20 @@ void Solver::Impl::correct_kernel() {
     const double* m = &kmom[6 * i];
     Eigen::Matrix3d M;
     M << m[0], m[3], m[4], m[3], m[1], m[5], m[4], m[5], m[2];
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-    es.computeDirect(M);
-    const Eigen::Vector3d inv = es.eigenvalues().cwiseMax(kMomentFloor).cwiseInverse();
-    const Eigen::Matrix3d B = es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
+    // Gershgorin: every eigenvalue is above the floor (the bulk, most
+    // particles) -> the plain inverse; otherwise clamp in the eigenbasis.
+    const bool above = m[0] - std::abs(m[3]) - std::abs(m[4]) >= kMomentFloor &&
+                       m[1] - std::abs(m[3]) - std::abs(m[5]) >= kMomentFloor &&
+                       m[2] - std::abs(m[4]) - std::abs(m[5]) >= kMomentFloor;
+    Eigen::Matrix3d B;
+    if (above) {
+      B = M.inverse();
+    } else {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+      es.computeDirect(M);
+      const Eigen::Vector3d inv = es.eigenvalues().cwiseMax(kMomentFloor).cwiseInverse();
+      B = es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
+    }
     b[0] = B(0, 0), b[1] = B(1, 1), b[2] = B(2, 2), b[3] = B(0, 1), b[4] = B(0, 2), b[5] = B(1, 2);
   }
   for (int c = 0; c < 9; ++c) sa[c].resize(ns);
