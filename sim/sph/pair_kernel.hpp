@@ -61,6 +61,12 @@ struct CellGrid {
   const std::uint32_t* cell_start;  // first slot of each occupied cell, + end
   std::size_t ncells;               // occupied
   std::int64_t ncx, ncy, ncz;
+  // Optional per-cell cache of the stencil rows (25 per cell, with their
+  // count): filled by one pass (rows_valid false), read by the next (true),
+  // so that two passes over the same cells search the rows once.
+  std::pair<std::size_t, std::size_t>* row_cache = nullptr;
+  std::uint8_t* row_count = nullptr;
+  bool rows_valid = false;
 
   std::uint64_t key_of(std::int64_t cx, std::int64_t cy, std::int64_t cz) const {
     return static_cast<std::uint64_t>((cz * ncy + cy) * ncx + cx);
@@ -177,6 +183,19 @@ using Row = std::pair<std::size_t, std::size_t>;
 // The rows of cells within +-2 cells of occupied cell c (the 2h support with
 // cells of h), and room in nb for all of their slots.
 inline int stencil_rows(const CellGrid& g, std::size_t c, Row* rows, Scratch& nb) {
+  if (g.row_cache && g.rows_valid) {
+    const int nr = g.row_count[c];
+    std::size_t span = 0;
+    for (int r = 0; r < nr; ++r) {
+      rows[r] = g.row_cache[25 * c + static_cast<std::size_t>(r)];
+      span += rows[r].second - rows[r].first;
+    }
+    if (nb.list.size() < span + 8) {
+      nb.list.resize(2 * span + 64);
+      nb.r2.resize(2 * span + 64);
+    }
+    return nr;
+  }
   const auto key = static_cast<std::int64_t>(g.cell_key[c]);
   const std::int64_t cx = key % g.ncx, cy = (key / g.ncx) % g.ncy, cz = key / (g.ncx * g.ncy);
   const std::int64_t x0 = std::max<std::int64_t>(cx - 2, 0), x1 = std::min(cx + 2, g.ncx - 1);
@@ -193,6 +212,10 @@ inline int stencil_rows(const CellGrid& g, std::size_t c, Row* rows, Scratch& nb
   if (nb.list.size() < span + 8) {
     nb.list.resize(2 * span + 64);
     nb.r2.resize(2 * span + 64);
+  }
+  if (g.row_cache) {
+    for (int r = 0; r < nr; ++r) g.row_cache[25 * c + static_cast<std::size_t>(r)] = rows[r];
+    g.row_count[c] = static_cast<std::uint8_t>(nr);
   }
   return nr;
 }

@@ -288,6 +288,10 @@ class Solver::Impl {
   // and B = M^-1 (eigenvalues of M floored), 6 per particle, symmetric.
   bool kernel_correction = false;
   std::vector<double> kmom, kinv;
+  // Stencil rows of the moments pass, reused by the pair pass after it.
+  std::vector<std::pair<std::size_t, std::size_t>> row_cache;
+  std::vector<std::uint8_t> row_count;
+  bool rows_cached = false;
   std::vector<std::uint32_t> cursor;
   std::vector<detail::Scratch> nb_lists;  // per thread, neighbour lists
 
@@ -765,6 +769,11 @@ detail::PassContext Solver::Impl::pass_context() {
   g.ncx = static_cast<std::int64_t>(ncx);
   g.ncy = static_cast<std::int64_t>(ncy);
   g.ncz = static_cast<std::int64_t>(ncz);
+  if (kernel_correction) {
+    g.row_cache = row_cache.data();
+    g.row_count = row_count.data();
+    g.rows_valid = rows_cached;
+  }
   const models::CubicSpline3D kern{h};
   auto& k = ctx.k;
   k.h = h, k.ih = 1.0 / h, k.s2 = 4.0 * h * h, k.kn = kern.norm();
@@ -804,6 +813,7 @@ template <bool AS, bool XS>
 void Solver::Impl::pair_pass_corrected() {
   correct_kernel();
   pair_pass<true, AS, XS, true>();
+  rows_cached = false;
   const std::size_t n = P.size();
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -828,6 +838,9 @@ void Solver::Impl::correct_kernel() {
   const std::size_t n = P.size(), ns = nslots(), nc = cell_key.size();
   kmom.assign(6 * n, 0.0);
   kinv.resize(6 * n);
+  row_cache.resize(25 * nc);
+  row_count.resize(nc);
+  rows_cached = false;
   {
     const detail::PassContext ctx = pass_context();
     const bool simd = detail::have_avx2();
@@ -844,6 +857,7 @@ void Solver::Impl::correct_kernel() {
       }
     }
   }
+  rows_cached = true;
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     double* b = &kinv[6 * i];
