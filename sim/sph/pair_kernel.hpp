@@ -181,8 +181,13 @@ using Row = std::pair<std::size_t, std::size_t>;
 }
 
 // The rows of cells within +-2 cells of occupied cell c (the 2h support with
-// cells of h), and room in nb for all of their slots.
-inline int stencil_rows(const CellGrid& g, std::size_t c, Row* rows, Scratch& nb) {
+// cells of h), and room in nb for all of their slots; 0 for a cell of ghosts
+// only (nothing to compute there).
+inline int stencil_rows(const CellGrid& g, const SlotData& D, std::size_t c, Row* rows,
+                        Scratch& nb) {
+  bool any_real = false;
+  for (std::size_t i = g.cell_start[c]; i < g.cell_start[c + 1]; ++i) any_real |= D.ghost[i] == 0;
+  if (!any_real) return 0;
   if (g.row_cache && g.rows_valid) {
     const int nr = g.row_count[c];
     std::size_t span = 0;
@@ -220,18 +225,51 @@ inline int stencil_rows(const CellGrid& g, std::size_t c, Row* rows, Scratch& nb
   return nr;
 }
 
+// The neighbours of slot i within the support, padded to whole SIMD vectors
+// with particle i itself at r^2 = s2: its x_i - x_j = v_i - v_j = 0 makes
+// every pair term exactly zero, and the sums then need no scalar remainder
+// loop. Returns the padded count, a multiple of the vector width.
+template <Isa I>
+constexpr std::size_t simd_width = I == Isa::avx512 ? 8
+                                   : I == Isa::avx2 ? 4
+                                                    : 2;
+template <Isa I>
+[[gnu::always_inline]] inline std::size_t padded_neighbours(const SlotData& D, const Row* rows,
+                                                            int nr, std::size_t i, double s2,
+                                                            std::uint64_t* __restrict list,
+                                                            double* __restrict R2buf) {
+  std::size_t cnt;
+  if constexpr (I == Isa::avx512)
+    cnt = candidates_avx512(D.x, D.y, D.z, rows, nr, i, D.x[i], D.y[i], D.z[i], s2, list, R2buf);
+  else
+    cnt = candidates_scalar(D.x, D.y, D.z, rows, nr, i, D.x[i], D.y[i], D.z[i], s2, list, R2buf);
+  for (; cnt % simd_width<I> != 0; ++cnt) list[cnt] = i, R2buf[cnt] = s2;
+  return cnt;
+}
+
+// Cubic spline, branch-free: (1/r) dW/dr at r (q = r/h). Both branches are
+// evaluated and blended arithmetically (m = 1 or 0, exact): GCC sinks the
+// operands of a select back into branches and then, with the default
+// -ftrapping-math, refuses to if-convert them, which would keep the loop
+// scalar. r is floored for the outer branch only (a particle and its own
+// image on a plane can coincide, q < 1).
+[[gnu::always_inline]] inline double kernel_gradient_factor(double rr, double q, double gq1,
+                                                            double gq2) {
+  const double m_in = q < 1.0 ? 1.0 : 0.0, m_out = 1.0 - m_in;
+  const double rs = rr > 1e-300 ? rr : 1e-300;
+  const double tq = 2.0 - q;
+  return m_in * (gq1 * (-2.0 + 1.5 * q)) + m_out * (gq2 * tq * tq / rs);
+}
+
 template <Isa I, bool Str, bool AS, bool XS, bool KC>
 [[gnu::always_inline]] inline void gather_cell(const PassContext& ctx, std::size_t c, Scratch& nb) {
   const CellGrid& g = ctx.g;
   const SlotData& D = ctx.d;
   const PairConstants& K = ctx.k;
   const std::size_t b0 = g.cell_start[c], b1 = g.cell_start[c + 1];
-  bool any_real = false;
-  for (std::size_t i = b0; i < b1; ++i) any_real |= D.ghost[i] == 0;
-  if (!any_real) return;
-
   Row rows[25];
-  const int nr = stencil_rows(g, c, rows, nb);
+  const int nr = stencil_rows(g, D, c, rows, nb);
+  if (nr == 0) return;
   std::uint64_t* __restrict list = nb.list.data();
   double* __restrict R2buf = nb.r2.data();
 
@@ -278,16 +316,8 @@ template <Isa I, bool Str, bool AS, bool XS, bool KC>
         __builtin_prefetch(po.L + 9 * q, 1), __builtin_prefetch(po.L + 9 * q + 8, 1);
     }
     const double xi = X[i], yi = Y[i], zi = Z[i];
-    std::size_t cnt;
-    if constexpr (I == Isa::avx512)
-      cnt = candidates_avx512(X, Y, Z, rows, nr, i, xi, yi, zi, s2, list, R2buf);
-    else
-      cnt = candidates_scalar(X, Y, Z, rows, nr, i, xi, yi, zi, s2, list, R2buf);
-    // Pad the list to whole SIMD vectors with particle i itself at r^2 = s2:
-    // its x_i - x_j = v_i - v_j = 0 makes every term exactly zero, and the
-    // sums then need no scalar remainder loop.
-    constexpr std::size_t vw = I == Isa::avx512 ? 8 : I == Isa::avx2 ? 4 : 2;
-    for (; cnt % vw != 0; ++cnt) list[cnt] = i, R2buf[cnt] = s2;
+    constexpr std::size_t vw = simd_width<I>;
+    const std::size_t cnt = padded_neighbours<I>(D, rows, nr, i, s2, list, R2buf);
     const std::size_t nvec = cnt / vw;  // tells the compiler no remainder is left
     const double vxi = VX[i], vyi = VY[i], vzi = VZ[i], rhoi = RHO[i], ci = C[i];
     const double ai0 = A0[i], ri0 = R0[i];
@@ -309,21 +339,12 @@ template <Isa I, bool Str, bool AS, bool XS, bool KC>
       const double r2 = R2buf[n];
       const double rr = std::sqrt(r2);  // vectorised: sim has -fno-math-errno
       const double q = rr * ih;
-      const double tq = 2.0 - q;
-      // Cubic spline, branch-free: (1/r) dW/dr and W (the outer branch is
-      // discarded where q < 1, so r = 0 of a particle and its own image on a
-      // plane does no harm).
-      // Both branches are evaluated and blended arithmetically (m = 1 or 0,
-      // exact): GCC sinks the operands of a select back into branches and
-      // then, with the default -ftrapping-math, refuses to if-convert them,
-      // which would keep the loop scalar. r is floored for the outer branch
-      // only (a particle and its own image on a plane can coincide, q < 1).
-      const double m_in = q < 1.0 ? 1.0 : 0.0, m_out = 1.0 - m_in;
-      const double rs = rr > 1e-300 ? rr : 1e-300;
-      const double f = m_in * (gq1 * (-2.0 + 1.5 * q)) + m_out * (gq2 * tq * tq / rs);
-      double w = 0.0;
-      if constexpr (AS || XS)
+      const double f = kernel_gradient_factor(rr, q, gq1, gq2);
+      double w = 0.0;  // W itself, blended the same way
+      if constexpr (AS || XS) {
+        const double tq = 2.0 - q, m_in = q < 1.0 ? 1.0 : 0.0, m_out = 1.0 - m_in;
         w = m_in * (kn * (2.0 / 3.0 - q * q + 0.5 * q * q * q)) + m_out * (kn * tq * tq * tq / 6.0);
+      }
       const double gx = f * dxx, gy = f * dyy, gz = f * dzz;
       const double vx = vxi - VX[j], vy = vyi - VY[j], vz = vzi - VZ[j];
       const double vr = vx * dxx + vy * dyy + vz * dzz;
@@ -412,11 +433,9 @@ template <Isa I>
   const SlotData& D = ctx.d;
   const PairConstants& K = ctx.k;
   const std::size_t b0 = g.cell_start[c], b1 = g.cell_start[c + 1];
-  bool any_real = false;
-  for (std::size_t i = b0; i < b1; ++i) any_real |= D.ghost[i] == 0;
-  if (!any_real) return;
   Row rows[25];
-  const int nr = stencil_rows(g, c, rows, nb);
+  const int nr = stencil_rows(g, D, c, rows, nb);
+  if (nr == 0) return;
   std::uint64_t* __restrict list = nb.list.data();
   double* __restrict R2buf = nb.r2.data();
   const double* __restrict X = D.x;
@@ -427,24 +446,15 @@ template <Isa I>
   for (std::size_t i = b0; i < b1; ++i) {
     if (D.ghost[i]) continue;
     const double xi = X[i], yi = Y[i], zi = Z[i];
-    std::size_t cnt;
-    if constexpr (I == Isa::avx512)
-      cnt = candidates_avx512(X, Y, Z, rows, nr, i, xi, yi, zi, s2, list, R2buf);
-    else
-      cnt = candidates_scalar(X, Y, Z, rows, nr, i, xi, yi, zi, s2, list, R2buf);
-    constexpr std::size_t vw = I == Isa::avx512 ? 8 : I == Isa::avx2 ? 4 : 2;
-    for (; cnt % vw != 0; ++cnt) list[cnt] = i, R2buf[cnt] = s2;
-    const std::size_t nvec = cnt / vw;
+    constexpr std::size_t vw = simd_width<I>;
+    const std::size_t nvec = padded_neighbours<I>(D, rows, nr, i, s2, list, R2buf) / vw;
     double mxx = 0, myy = 0, mzz = 0, mxy = 0, mxz = 0, myz = 0;
 #pragma omp simd reduction(+ : mxx, myy, mzz, mxy, mxz, myz)
     for (std::size_t n = 0; n < nvec * vw; ++n) {
       const std::uint64_t j = list[n];
       const double dxx = xi - X[j], dyy = yi - Y[j], dzz = zi - Z[j];
       const double rr = std::sqrt(R2buf[n]);
-      const double q = rr * ih, tq = 2.0 - q;
-      const double m_in = q < 1.0 ? 1.0 : 0.0, m_out = 1.0 - m_in;
-      const double rs = rr > 1e-300 ? rr : 1e-300;
-      const double f = m_in * (gq1 * (-2.0 + 1.5 * q)) + m_out * (gq2 * tq * tq / rs);
+      const double f = kernel_gradient_factor(rr, rr * ih, gq1, gq2);
       const double vf = -VOL[j] * f;
       mxx += vf * dxx * dxx, myy += vf * dyy * dyy, mzz += vf * dzz * dzz;
       mxy += vf * dxx * dyy, mxz += vf * dxx * dzz, myz += vf * dyy * dzz;
