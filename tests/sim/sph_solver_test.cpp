@@ -145,53 +145,14 @@ TEST(SphSample, InterpolatesTheUndisturbedPlate) {
 // A small-amplitude compression pulse in a laterally confined column (side
 // faces are symmetry planes: uniaxial strain) travels at the longitudinal speed
 // cL = sqrt((K + 4G/3)/rho0) (DESIGN.md: 6531 m/s for Al 2024), within 2%.
-TEST(SphWaves, ElasticPulseTravelsAtTheLongitudinalSpeed) {
-  Scene sc;
-  sc.projectile.material = mat("al2024");
-  sc.target.material = mat("al2024");
-  sc.projectile.shape = Shape::slab;
-  sc.projectile.thickness_m = 0.004;
-  sc.projectile.velocity_m_s = 1.0;
-  sc.target.size_y_m = 0.0006;
-  sc.target.size_z_m = 0.0006;
-  sc.target.thickness_m = 0.016;
-  sc.resolution.sph_spacing_m = 0.0002;
-  sc.physics.far_field = FarField::none;
-  sc.physics.eos = EosKind::linear;
-  sc.physics.strength = StrengthKind::elastic_plastic;
-  sc.physics.failure = FailureKind::none;
-  sc.physics.thermal = false;
-  sc.physics.symmetry_y = false;
-  sc.physics.lateral_periodic = true;
-  sph::SolverOptions opt;
-  opt.gap_spacings = 0.0;  // touching: the pulse starts at t = 0
-  sph::Solver s(sc, opt);
-  const double cl = sc.target.material.longitudinal_speed_m_s();
-  EXPECT_NEAR(cl, 6531.0, 5.0);
-  // The 4 mm flyer launches a 1.2 us long compression pulse of 0.5 m/s
-  // particle velocity; time its leading edge (half amplitude) at two depths.
-  const double xa = s.front_face_x() + 0.003, xb = s.front_face_x() + 0.011;
-  double ta = -1, tb = -1, va = 0, vb = 0, tprev = 0;
-  while (s.time() < 2.2e-6 && tb < 0) {
-    s.advance(s.stable_dt());
-    const double a = s.sample(xa, 0.0, 0.0).vx, b = s.sample(xb, 0.0, 0.0).vx;
-    if (ta < 0 && a >= 0.25) ta = tprev + (s.time() - tprev) * (0.25 - va) / (a - va);
-    if (tb < 0 && b >= 0.25) tb = tprev + (s.time() - tprev) * (0.25 - vb) / (b - vb);
-    va = a, vb = b, tprev = s.time();
-  }
-  ASSERT_GT(ta, 0);
-  ASSERT_GT(tb, 0);
-  const double c = (xb - xa) / (tb - ta);
-  std::printf("elastic front: %.1f m/s, cL %.1f m/s\n", c, cl);
-  EXPECT_NEAR(c / cl, 1.0, 0.02) << "measured " << c << " m/s, cL " << cl << " m/s";
-}
+namespace {
 
-// A thin free bar (3 x 3 particles in section, no lateral planes): every
-// particle is within 2h of a free face, where the plain kernel gradient
-// under-estimates the strain rate and the stress divergence. With the kernel
-// correction (physics.kernel_correction) the front runs at the bar speed
-// sqrt(E / rho) (the pulse is 10 x longer than the section is wide).
-double thin_bar_front_speed(bool corrected, double* bar_speed) {
+// A 4 mm Al 2024 flyer at 1 m/s touching a 16 mm column of 3 x 3 particles
+// (0.2 mm) in section: linear EOS, elastic, no failure. lateral_planes: the
+// column's side faces are symmetry planes (uniaxial strain, cL); otherwise
+// they are free (a thin bar, sqrt(E / rho) for a pulse 10 x longer than the
+// section is wide).
+Scene elastic_column(bool lateral_planes, bool corrected) {
   Scene sc;
   sc.projectile.material = mat("al2024");
   sc.target.material = mat("al2024");
@@ -209,14 +170,19 @@ double thin_bar_front_speed(bool corrected, double* bar_speed) {
   sc.physics.thermal = false;
   sc.physics.symmetry_y = false;
   sc.physics.symmetry_z = false;
+  sc.physics.lateral_periodic = lateral_planes;
   sc.physics.kernel_correction = corrected;
+  return sc;
+}
+
+// The 4 mm flyer launches a 1.2 us long compression pulse of 0.5 m/s
+// particle velocity; the speed of its leading edge (half amplitude) between
+// 3 and 11 mm into the column, from the mean axial velocity of the particles
+// in a slice one spacing thick. 0 if it did not arrive.
+double front_speed(const Scene& sc) {
   sph::SolverOptions opt;
-  opt.gap_spacings = 0.0;
+  opt.gap_spacings = 0.0;  // touching: the pulse starts at t = 0
   sph::Solver s(sc, opt);
-  const auto& m = sc.target.material;
-  const double K = m.bulk_modulus_pa(), G = m.shear_modulus_pa;
-  *bar_speed = std::sqrt(9.0 * K * G / (3.0 * K + G) / m.density_kg_m3);
-  // Mean axial velocity of the particles in a slice one spacing thick at x.
   const auto& P = s.particles();
   auto slice_v = [&](double x) {
     double v = 0.0;
@@ -237,10 +203,26 @@ double thin_bar_front_speed(bool corrected, double* bar_speed) {
   return ta > 0 && tb > 0 ? (xb - xa) / (tb - ta) : 0.0;
 }
 
+}  // namespace
+
+TEST(SphWaves, ElasticPulseTravelsAtTheLongitudinalSpeed) {
+  const Scene sc = elastic_column(true, false);
+  const double cl = sc.target.material.longitudinal_speed_m_s();
+  EXPECT_NEAR(cl, 6531.0, 5.0);
+  const double c = front_speed(sc);
+  std::printf("elastic front: %.1f m/s, cL %.1f m/s\n", c, cl);
+  EXPECT_NEAR(c / cl, 1.0, 0.02) << "measured " << c << " m/s, cL " << cl << " m/s";
+}
+
+// In the thin free bar every particle is within 2h of a free face, where the
+// plain kernel gradient under-estimates the strain rate and the stress
+// divergence; the correction restores the bar speed.
 TEST(SphKernelCorrection, ThinFreeBarRunsAtTheBarSpeed) {
-  double cb = 0.0;
-  const double plain = thin_bar_front_speed(false, &cb);
-  const double corrected = thin_bar_front_speed(true, &cb);
+  const auto& m = elastic_column(false, false).target.material;
+  const double K = m.bulk_modulus_pa(), G = m.shear_modulus_pa;
+  const double cb = std::sqrt(9.0 * K * G / (3.0 * K + G) / m.density_kg_m3);
+  const double plain = front_speed(elastic_column(false, false));
+  const double corrected = front_speed(elastic_column(false, true));
   std::printf("thin bar front: plain %.0f m/s, corrected %.0f m/s, bar speed %.0f m/s\n", plain,
               corrected, cb);
   EXPECT_NEAR(corrected / cb, 1.0, 0.03);
