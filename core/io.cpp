@@ -12,6 +12,7 @@
 #include "core/atomic_file.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
+#include "core/h5.hpp"
 
 namespace hvi::io {
 
@@ -238,7 +239,8 @@ void write_traces_h5(const fs::path& path, const TraceSet& set) {
     const hsize_t n = set.samples();
     auto write_vector = [&](H5::H5Location& where, const std::string& name, const double* data) {
       H5::DataSpace space(1, &n);
-      H5::DataSet ds = where.createDataSet(name, H5::PredType::IEEE_F64LE, space);
+      H5::DataSet ds =
+          where.createDataSet(name, H5::PredType::IEEE_F64LE, space, untimed_dataset());
       ds.write(data, H5::PredType::NATIVE_DOUBLE);
     };
     std::vector<double> time(n);
@@ -249,7 +251,7 @@ void write_traces_h5(const fs::path& path, const TraceSet& set) {
     for (const auto& t : set.traces) ids.push_back(t.id.c_str());
     H5::StrType str_type(H5::PredType::C_S1, H5T_VARIABLE);
     H5::DataSpace id_space(1, &m);
-    h5.createDataSet("ids", str_type, id_space).write(ids.data(), str_type);
+    h5.createDataSet("ids", str_type, id_space, untimed_dataset()).write(ids.data(), str_type);
     H5::Group group = h5.createGroup("traces");
     for (const auto& t : set.traces) write_vector(group, t.id, t.samples.data());
     H5::DataSpace scalar;

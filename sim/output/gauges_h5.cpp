@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/atomic_file.hpp"
+#include "core/h5.hpp"
 
 namespace hvi::sim::output {
 
@@ -28,7 +29,8 @@ void dataset(H5::Group& g, const std::string& name, const std::vector<double>& v
   const hsize_t rows = columns ? v.size() / columns : 0;
   const hsize_t dims[2] = {rows, columns};
   H5::DataSpace space(columns == 1 ? 1 : 2, dims);
-  H5::DataSet ds = g.createDataSet(name, H5::PredType::IEEE_F64LE, space);
+  H5::DataSet ds =
+      g.createDataSet(name, H5::PredType::IEEE_F64LE, space, hvi::io::untimed_dataset());
   if (!v.empty()) ds.write(v.data(), H5::PredType::NATIVE_DOUBLE);
 }
 

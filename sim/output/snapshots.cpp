@@ -7,6 +7,7 @@
 #include <fmt/core.h>
 
 #include "core/atomic_file.hpp"
+#include "core/h5.hpp"
 #include "sim/sph/solver.hpp"
 
 namespace hvi::sim::output {
@@ -24,7 +25,8 @@ void SnapshotSeries::write(const sph::Particles& p, double time_s) {
     auto put = [&](const std::string& ds_name, const std::vector<double>& v, hsize_t cols) {
       const hsize_t dims[2] = {static_cast<hsize_t>(n), cols};
       H5::DataSpace space(cols == 1 ? 1 : 2, dims);
-      H5::DataSet ds = h5.createDataSet(ds_name, H5::PredType::IEEE_F64LE, space);
+      H5::DataSet ds =
+          h5.createDataSet(ds_name, H5::PredType::IEEE_F64LE, space, hvi::io::untimed_dataset());
       if (n) ds.write(v.data(), H5::PredType::NATIVE_DOUBLE);
     };
     std::vector<double> buf(3 * n);

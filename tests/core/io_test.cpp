@@ -2,9 +2,12 @@
 // (and line); writers round-trip.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <thread>
 
 #include "core/error.hpp"
 #include "core/io.hpp"
@@ -97,6 +100,25 @@ TEST_F(IoTest, TracesCsvRoundTripAndHdf5) {
     EXPECT_NEAR(back.traces[0].samples[2], -2.0e-6, 1e-13);
   }
   EXPECT_FALSE(fs::exists(dir_ / ("t.csv.tmp")));
+}
+
+// HDF5 stamps datasets with their creation time by default; ours are written
+// without, so the same traces written a second later are the same bytes.
+TEST_F(IoTest, Hdf5TracesAreByteReproducible) {
+  hvi::TraceSet set;
+  set.t0_s = 0.0;
+  set.dt_s = 1e-7;
+  set.traces = {{"s1.top", {0.0, 1.5e-6, -2.0e-6}}, {"s1.bottom", {0.0, 1.0, 2.0}}};
+  auto bytes = [](const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  hvi::io::write_traces(dir_ / "a.h5", set);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // timestamps have 1 s steps
+  hvi::io::write_traces(dir_ / "b.h5", set);
+  const std::string a = bytes(dir_ / "a.h5"), b = bytes(dir_ / "b.h5");
+  ASSERT_FALSE(a.empty());
+  EXPECT_TRUE(a == b) << "the two files differ";
 }
 
 TEST_F(IoTest, BrokenTraceFiles) {
