@@ -336,6 +336,8 @@ class Solver::Impl {
   void pair_pass();
   template <bool AS, bool XS>
   void pair_pass_corrected();
+  template <bool Str, bool AS, bool XS>
+  void rates_pass();
   detail::PassContext pass_context();
   void correct_kernel();
   void half_kick(double half, bool with_s);
@@ -805,6 +807,15 @@ void Solver::Impl::pair_pass() {
   }
 }
 
+// The pair pass the scene names: corrected (strength models only) or plain.
+template <bool Str, bool AS, bool XS>
+void Solver::Impl::rates_pass() {
+  if constexpr (Str) {
+    if (kernel_correction) return pair_pass_corrected<AS, XS>();
+  }
+  pair_pass<Str, AS, XS, false>();
+}
+
 // The corrected pass (strength models only): kernel moments, B, C = sigma /
 // rho^2 B per slot, the pair pass, then L <- L B and drho = -rho tr(L B), so
 // that the density follows the same corrected divergence whose pressure work
@@ -1077,28 +1088,14 @@ void Solver::Impl::evaluate(const M& m, double half) {
   build_cells();
   pack<kStr>();
   const bool as = eps_as > 0;
-  if constexpr (kStr) {
-    if (kernel_correction) {
-      if (as && xsph)
-        pair_pass_corrected<true, true>();
-      else if (as)
-        pair_pass_corrected<true, false>();
-      else if (xsph)
-        pair_pass_corrected<false, true>();
-      else
-        pair_pass_corrected<false, false>();
-    }
-  }
-  if (!kStr || !kernel_correction) {
-    if (as && xsph)
-      pair_pass<kStr, true, true, false>();
-    else if (as)
-      pair_pass<kStr, true, false, false>();
-    else if (xsph)
-      pair_pass<kStr, false, true, false>();
-    else
-      pair_pass<kStr, false, false, false>();
-  }
+  if (as && xsph)
+    rates_pass<kStr, true, true>();
+  else if (as)
+    rates_pass<kStr, true, false>();
+  else if (xsph)
+    rates_pass<kStr, false, true>();
+  else
+    rates_pass<kStr, false, false>();
   if constexpr (kStr) {
     const std::size_t n = P.size();
 #pragma omp parallel for num_threads(threads) schedule(static)
