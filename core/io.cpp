@@ -175,51 +175,152 @@ void write_traces_csv(const fs::path& path, const TraceSet& set) {
   write_text(path, text);
 }
 
+namespace {
+
+// Refuse to allocate what no sensible trace file holds (8 bytes a sample).
+constexpr hsize_t kMaxSamples = hsize_t{1} << 28;
+
+std::vector<double> read_vector(H5::H5File& h5, const std::string& name, const std::string& file,
+                                hsize_t columns = 1) {
+  H5::DataSet ds = h5.openDataSet(name);
+  H5::DataSpace space = ds.getSpace();
+  const int rank = space.getSimpleExtentNdims();
+  if (rank < 1 || rank > 2 || (rank == 2) != (columns > 1))
+    throw InputError(file,
+                     name + ": expected a " + std::string(columns > 1 ? "2" : "1") + "-D dataset");
+  hsize_t dims[2] = {0, 1};
+  space.getSimpleExtentDims(dims);
+  if (rank == 2 && dims[1] != columns)
+    throw InputError(file, name + ": expected " + std::to_string(columns) + " columns");
+  if (ds.getTypeClass() != H5T_FLOAT && ds.getTypeClass() != H5T_INTEGER)
+    throw InputError(file, name + ": expected numbers");
+  const hsize_t n = dims[0] * (rank == 2 ? dims[1] : 1);
+  if (n > kMaxSamples)
+    throw InputError(file, name + ": declares " + std::to_string(n) +
+                               " values, more than the reader's budget of " +
+                               std::to_string(kMaxSamples));
+  // A dataset cannot hold more than its storage (with room for compression).
+  const hsize_t stored = ds.getStorageSize();
+  if (n > 0 && stored < n * 8 / 1000)
+    throw InputError(file, name + ": declares " + std::to_string(n) + " values but stores " +
+                               std::to_string(stored) + " bytes");
+  std::vector<double> v(n);
+  if (n) ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
+  return v;
+}
+
+// /ids as written by hvi (variable-length ASCII), by h5py (variable-length
+// UTF-8) or as fixed-length strings.
+std::vector<std::string> read_ids(H5::H5File& h5, const std::string& file) {
+  H5::DataSet ds = h5.openDataSet("/ids");
+  H5::DataSpace space = ds.getSpace();
+  if (space.getSimpleExtentNdims() != 1) throw InputError(file, "/ids: expected a 1-D dataset");
+  hsize_t m = 0;
+  space.getSimpleExtentDims(&m);
+  if (ds.getTypeClass() != H5T_STRING) throw InputError(file, "/ids: expected strings");
+  if (m > 100000) throw InputError(file, "/ids: more than 100000 traces");
+  H5::StrType stored = ds.getStrType();
+  std::vector<std::string> ids;
+  if (stored.isVariableStr()) {
+    H5::StrType mem(H5::PredType::C_S1, H5T_VARIABLE);
+    mem.setCset(stored.getCset());
+    std::vector<char*> raw(m, nullptr);
+    if (m) ds.read(raw.data(), mem);
+    for (char* s : raw) {
+      ids.emplace_back(s ? s : "");
+      std::free(s);
+    }
+  } else {
+    const std::size_t len = stored.getSize();
+    if (len == 0 || len > 4096) throw InputError(file, "/ids: bad string length");
+    std::vector<char> buf(m * len);
+    if (m) ds.read(buf.data(), stored);
+    for (hsize_t i = 0; i < m; ++i) {
+      std::string s(buf.data() + i * len, len);
+      s.erase(std::find(s.begin(), s.end(), '\0'), s.end());
+      while (!s.empty() && s.back() == ' ') s.pop_back();
+      ids.push_back(s);
+    }
+  }
+  return ids;
+}
+
+// The simulator's gauges.h5 (sim/output/gauges_h5.hpp): /sensors/<id>/{top,bottom}/eps_path.
+TraceSet read_gauges_layout(H5::H5File& h5, const std::string& file) {
+  TraceSet set;
+  const std::vector<double> time = read_vector(h5, "/time_s", file);
+  H5::Group sensors = h5.openGroup("/sensors");
+  const hsize_t count = sensors.getNumObjs();
+  if (count > 100000) throw InputError(file, "/sensors: too many gauges");
+  for (hsize_t i = 0; i < count; ++i) {
+    const std::string id = sensors.getObjnameByIdx(i);
+    for (const char* face : {"top", "bottom"}) {
+      const std::string name = "/sensors/" + id + "/" + face + "/eps_path";
+      if (!h5.nameExists("/sensors/" + id + "/" + face) || !h5.nameExists(name)) continue;
+      Trace t{id + "." + face, read_vector(h5, name, file), std::nullopt};
+      if (t.samples.size() != time.size())
+        throw InputError(
+            file, name + ": expected " + std::to_string(time.size()) + " samples like /time_s");
+      set.traces.push_back(std::move(t));
+    }
+  }
+  if (set.traces.empty())
+    throw InputError(file, "gauges file holds no sensor strain (no gauge was covered)");
+  set.dt_s = uniform_step(time, file, {});
+  set.t0_s = time.front();
+  return set;
+}
+
+}  // namespace
+
 // HDF5 layout (readable with h5py):
 //   /time_s        float64 [N]   sample times
 //   /ids           string  [M]   trace ids in column order
-//   /traces/<id>   float64 [N]   one dataset per trace
+//   /traces/<id>   float64 [N]   one dataset per trace (attribute trigger_s when stated)
 //   attributes on /: t0_s, dt_s (float64)
+// The simulator's gauges.h5 (no /ids, a /sensors group) is read too.
 TraceSet read_traces_h5(const fs::path& path) {
   const std::string file = path.string();
   if (!fs::exists(path)) throw InputError(file, "cannot open file");
   H5::Exception::dontPrint();
   TraceSet set;
   try {
+    if (!H5::H5File::isHdf5(file)) throw InputError(file, "not an HDF5 file");
     H5::H5File h5(file, H5F_ACC_RDONLY);
-    auto read_vector = [&](const std::string& name) {
-      H5::DataSet ds = h5.openDataSet(name);
-      H5::DataSpace space = ds.getSpace();
-      if (space.getSimpleExtentNdims() != 1)
-        throw InputError(file, name + ": expected a 1-D dataset");
-      hsize_t n = 0;
-      space.getSimpleExtentDims(&n);
-      std::vector<double> v(n);
-      if (n) ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
-      return v;
-    };
-    const std::vector<double> time = read_vector("/time_s");
-    H5::DataSet ids_ds = h5.openDataSet("/ids");
-    hsize_t m = 0;
-    ids_ds.getSpace().getSimpleExtentDims(&m);
-    std::vector<char*> raw(m, nullptr);
-    H5::StrType str_type(H5::PredType::C_S1, H5T_VARIABLE);
-    if (m) ids_ds.read(raw.data(), str_type);
-    std::vector<std::string> ids;
-    for (char* s : raw) {
-      ids.emplace_back(s ? s : "");
-      std::free(s);
+    if (!h5.nameExists("/ids") && h5.nameExists("/sensors")) {
+      set = read_gauges_layout(h5, file);
+    } else {
+      if (!h5.nameExists("/ids") || !h5.nameExists("/time_s"))
+        throw InputError(file,
+                         "not an hvi traces file (needs /time_s and /ids, or a "
+                         "simulator gauges file with /sensors)");
+      const std::vector<double> time = read_vector(h5, "/time_s", file);
+      const std::vector<std::string> ids = read_ids(h5, file);
+      if (ids.empty()) throw InputError(file, "no traces in /ids");
+      for (const auto& id : ids) {
+        check_id(id, file + ": /ids");
+        const std::string name = "/traces/" + id;
+        if (id.find('/') != std::string::npos || !h5.nameExists(name))
+          throw InputError(file, "/ids names '" + id + "' but there is no " + name);
+        Trace t{id, read_vector(h5, name, file), std::nullopt};
+        if (t.samples.size() != time.size())
+          throw InputError(
+              file, name + ": expected " + std::to_string(time.size()) + " samples like /time_s");
+        H5::DataSet ds = h5.openDataSet(name);
+        if (ds.attrExists("trigger_s")) {
+          double v = 0.0;
+          ds.openAttribute("trigger_s").read(H5::PredType::NATIVE_DOUBLE, &v);
+          if (!std::isfinite(v)) throw InputError(file, name + ": trigger_s is not finite");
+          t.trigger_s = v;
+        }
+        set.traces.push_back(std::move(t));
+      }
+      for (std::size_t k = 0; k < time.size(); ++k)
+        if (!std::isfinite(time[k]))
+          throw InputError(file, "/time_s[" + std::to_string(k) + "]: not a finite number");
+      set.dt_s = uniform_step(time, file, {});
+      set.t0_s = time.front();
     }
-    if (ids.empty()) throw InputError(file, "no traces in /ids");
-    for (const auto& id : ids) {
-      check_id(id, file + ": /ids");
-      set.traces.push_back({id, read_vector("/traces/" + id)});
-      if (set.traces.back().samples.size() != time.size())
-        throw InputError(file, "/traces/" + id + ": expected " + std::to_string(time.size()) +
-                                   " samples like /time_s");
-    }
-    set.dt_s = uniform_step(time, file, {});
-    set.t0_s = time.front();
   } catch (const H5::Exception& e) {
     throw InputError(file, "not an hvi traces HDF5 file (" + e.getDetailMsg() + ")");
   }
@@ -253,7 +354,15 @@ void write_traces_h5(const fs::path& path, const TraceSet& set) {
     H5::DataSpace id_space(1, &m);
     h5.createDataSet("ids", str_type, id_space, untimed_dataset()).write(ids.data(), str_type);
     H5::Group group = h5.createGroup("traces");
-    for (const auto& t : set.traces) write_vector(group, t.id, t.samples.data());
+    for (const auto& t : set.traces) {
+      write_vector(group, t.id, t.samples.data());
+      if (t.trigger_s) {
+        H5::DataSpace scalar;
+        group.openDataSet(t.id)
+            .createAttribute("trigger_s", H5::PredType::IEEE_F64LE, scalar)
+            .write(H5::PredType::NATIVE_DOUBLE, &*t.trigger_s);
+      }
+    }
     H5::DataSpace scalar;
     h5.openGroup("/")
         .createAttribute("t0_s", H5::PredType::IEEE_F64LE, scalar)

@@ -18,6 +18,19 @@ struct Sensor {
 struct Trace {
   std::string id;
   std::vector<double> samples;
+  // Absolute time of the hardware trigger, when the file states it (a Vallen
+  // record's Pretrigger): the samples before it hold noise only.
+  std::optional<double> trigger_s;
+};
+
+// One channel on its own time base, t_k = t0_s + k dt_s: an acquisition
+// system's transient record. dsp::assemble_records puts several on one grid.
+struct Record {
+  std::string id;
+  double t0_s = 0.0;
+  double dt_s = 0.0;
+  std::optional<double> trigger_s;
+  std::vector<double> samples;
 };
 
 // Channels sharing one time base: t_k = t0_s + k * dt_s.

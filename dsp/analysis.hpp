@@ -26,7 +26,7 @@
 namespace hvi::dsp {
 
 struct AnalysisOptions {
-  PickOptions pick{.method = PickMethod::aic, .screen_s0 = true};
+  PickOptions pick{.method = PickMethod::threshold_cfd, .screen_s0 = true};
   SpectrumOptions spectrum{.window = Window::rectangular};  // energy fractions stay Parseval-exact
   std::size_t spectrum_oversampling = 4;  // zero-pad to >= this many times the record length
   double spectrum_f_min_hz = 1e3;         // ignore DC leakage when finding the peak

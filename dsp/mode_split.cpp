@@ -73,7 +73,7 @@ TraceSet first_arrival_channels(const TraceSet& traces) {
       out.traces.push_back(Trace{g, std::move(p.s0.samples)});
     } else {
       const Trace* t = f.plain ? f.plain : f.top ? f.top : f.bottom;
-      out.traces.push_back(Trace{g, t->samples});
+      out.traces.push_back(Trace{g, t->samples, t->trigger_s});
     }
   }
   return out;

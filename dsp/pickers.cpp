@@ -1,11 +1,15 @@
 #include "dsp/pickers.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <limits>
+#include <queue>
 
 #include "core/error.hpp"
+#include "dsp/filter.hpp"
 #include "dsp/mode_split.hpp"
 
 namespace hvi::dsp {
@@ -34,7 +38,7 @@ struct Prepared {
   double sigma2 = 0.0;         // pre-trigger mean square of y
   double sigma_e = 0.0;
   double e_min = 0.0;  // detection floor of E
-  Index n = 0, n_pre = 0, m = 1;
+  Index n = 0, n_pre = 0, n_noise = 0, m = 1;
   bool dead = true;
 };
 
@@ -67,24 +71,146 @@ void centred_moving_mean(const std::vector<double>& v2, Index m, std::vector<dou
   }
 }
 
-Prepared prepare(std::span<const double> x, double dt, const PickOptions& o) {
+// Running median of a growing sequence (two heaps), for the quiet lead-in.
+class RunningMedian {
+ public:
+  void push(double v) {
+    if (low_.empty() || v <= low_.top())
+      low_.push(v);
+    else
+      high_.push(v);
+    if (low_.size() > high_.size() + 1) {
+      high_.push(low_.top());
+      low_.pop();
+    } else if (high_.size() > low_.size()) {
+      low_.push(high_.top());
+      high_.pop();
+    }
+  }
+  double median() const {
+    if (low_.size() == high_.size()) return 0.5 * (low_.top() + high_.top());
+    return low_.top();
+  }
+
+ private:
+  std::priority_queue<double> low_;
+  std::priority_queue<double, std::vector<double>, std::greater<>> high_;
+};
+
+double block_power(std::span<const double> x, Index j, Index b, double dc) {
+  double e = 0.0;
+  for (Index k = j * b; k < (j + 1) * b; ++k) e += (x[k] - dc) * (x[k] - dc);
+  return e / static_cast<double>(b);
+}
+
+// Median of the first eight block means: the DC of a record that starts quiet.
+double lead_in_dc(std::span<const double> x, Index b) {
+  std::array<double, 8> means{};
+  for (Index j = 0; j < 8; ++j) {
+    double m = 0.0;
+    for (Index k = j * b; k < (j + 1) * b; ++k) m += x[k];
+    means[static_cast<std::size_t>(j)] = m / static_cast<double>(b);
+  }
+  std::sort(means.begin(), means.end());
+  return 0.5 * (means[3] + means[4]);
+}
+
+struct Window {
+  Index noise_end = 0, search_from = 0;
+  const char* source = "";
+  Index block = 0;  // > 0: noise statistics from the quiet blocks of this size only
+};
+
+Window find_noise_window(std::span<const double> x, double t0, double dt, const PickOptions& o,
+                         std::optional<double> trigger_s) {
+  const Index n = static_cast<Index>(x.size());
+  const Index tenth = n / 10;
+  if (o.pre_trigger_s > 0.0) {
+    const Index k = std::min(n, samples_of(o.pre_trigger_s, dt, 1));
+    return {k, k, "option"};
+  }
+  if (trigger_s && std::isfinite(*trigger_s)) {
+    const double k = (*trigger_s - t0) / dt - o.noise_guard_s / dt;
+    if (k >= 4.0 && k < static_cast<double>(n)) {
+      const auto ki = static_cast<Index>(k);
+      return {ki, ki, "trigger"};
+    }
+  }
+  const Index b = std::max<Index>(16, samples_of(o.sta_s, dt, 1));
+  const Index blocks = n / b;
+  if (blocks < 8) return {tenth, tenth, "10 %"};
+  // Mean square about the lead-in's DC per block, so a slow swing (A0, drift)
+  // counts as much as a fast one.
+  const double dc = lead_in_dc(x, b);
+  RunningMedian ref;
+  for (Index j = 0; j < blocks; ++j) {
+    const double e = block_power(x, j, b, dc);
+    if (j >= 4 && e > o.excursion_ratio * ref.median()) {
+      const Index end = (j - 1) * b;
+      return end >= 4 * b ? Window{end, 0, "lead-in", b} : Window{tenth, tenth, "10 %"};
+    }
+    ref.push(e);
+  }
+  return {n, 0, "whole record", b};
+}
+
+// Mean and mean square of the noise window; with w.block > 0, of its quiet
+// blocks only (power about the DC at most 2.5 x the lower quartile, which
+// keeps 99 % of the blocks of white noise), so arrivals inside the window do
+// not inflate it.
+std::pair<double, double> noise_moments(std::span<const double> x, const Window& w) {
+  std::vector<Index> keep;
+  if (w.block == 0) {
+    keep.push_back(0);
+  } else {
+    const Index b = w.block, blocks = w.noise_end / b;
+    const double dc = lead_in_dc(x, b);
+    std::vector<double> power(static_cast<std::size_t>(blocks));
+    for (Index j = 0; j < blocks; ++j) power[j] = block_power(x, j, b, dc);
+    std::vector<double> sorted = power;
+    std::nth_element(sorted.begin(), sorted.begin() + blocks / 4, sorted.end());
+    const double limit = 2.5 * sorted[static_cast<std::size_t>(blocks / 4)];
+    for (Index j = 0; j < blocks; ++j)
+      if (power[j] <= limit) keep.push_back(j);
+  }
+  const Index len = w.block == 0 ? w.noise_end : w.block;
+  double mu = 0.0, s2 = 0.0, count = 0.0;
+  for (const Index j : keep)
+    for (Index k = j * len; k < (j + 1) * len; ++k) {
+      mu += x[k];
+      count += 1.0;
+    }
+  mu /= count;
+  for (const Index j : keep)
+    for (Index k = j * len; k < (j + 1) * len; ++k) s2 += (x[k] - mu) * (x[k] - mu);
+  return {mu, s2 / count};
+}
+
+Prepared prepare(std::span<const double> x, double t0, double dt, const PickOptions& o,
+                 std::optional<double> trigger_s) {
   Prepared p;
   p.n = static_cast<Index>(x.size());
-  p.n_pre = o.pre_trigger_s > 0.0 ? std::min(p.n, samples_of(o.pre_trigger_s, dt, 1)) : p.n / 10;
-  if (p.n_pre < 4 || p.n - p.n_pre < 4) return p;
-  double mu = 0.0;
-  for (Index k = 0; k < p.n_pre; ++k) mu += x[k];
-  mu /= static_cast<double>(p.n_pre);
+  const Window w = find_noise_window(x, t0, dt, o, trigger_s);
+  p.n_noise = w.noise_end;
+  p.n_pre = w.search_from;
+  if (p.n_noise < 4 || p.n - p.n_pre < 4) return p;
+  const auto [mu, var] = noise_moments(x, w);
   p.y.resize(x.size());
-  double xmax = 0.0, ymax = 0.0;
+  double xmax = 0.0;
   for (Index k = 0; k < p.n; ++k) {
     p.y[k] = x[k] - mu;
     xmax = std::max(xmax, std::abs(x[k]));
-    ymax = std::max(ymax, std::abs(p.y[k]));
   }
+  if (o.band_hz) p.y = bandpass_zero_phase(p.y, dt, o.band_hz->first, o.band_hz->second);
+  double ymax = 0.0;
+  for (Index k = 0; k < p.n; ++k) ymax = std::max(ymax, std::abs(p.y[k]));
   if (!(ymax > 0.0) || ymax <= 1e-9 * xmax) return p;
-  for (Index k = 0; k < p.n_pre; ++k) p.sigma2 += p.y[k] * p.y[k];
-  p.sigma2 /= static_cast<double>(p.n_pre);
+  if (o.band_hz) {
+    const auto filtered = noise_moments(p.y, w);
+    p.sigma2 = filtered.second + filtered.first * filtered.first;
+  } else {
+    p.sigma2 = var;
+  }
   p.sigma_e = std::max(std::sqrt(p.sigma2), o.noise_floor_fraction * ymax);
   p.m = std::min(samples_of(o.sta_s, dt, 1), p.n);
 
@@ -99,7 +225,7 @@ Prepared prepare(std::span<const double> x, double dt, const PickOptions& o) {
   const double z = upper_normal_quantile(o.false_alarm / windows);
   const double c = 2.0 / (9.0 * md);
   const double wh = std::max(0.0, 1.0 - c + z * std::sqrt(c));
-  p.e_min = wh * wh * wh * (1.0 + 3.0 * std::sqrt(2.0 / static_cast<double>(p.n_pre)));
+  p.e_min = wh * wh * wh * (1.0 + 3.0 * std::sqrt(2.0 / static_cast<double>(p.n_noise)));
   const double e_max = *std::max_element(p.energy.begin() + p.n_pre, p.energy.end());
   p.dead = !(e_max >= p.e_min);
   return p;
@@ -230,10 +356,10 @@ bool confirmed(const Prepared& p, double onset) {
 
 // The first threshold / STA-LTA onset whose packet is confirmed: a trigger on a
 // noise excursion is skipped and the search goes on after it.
-std::optional<double> first_threshold(const Prepared& p, const PickOptions& o) {
+std::optional<double> first_threshold(const Prepared& p, double factor) {
   Index from = p.n_pre;
   for (;;) {
-    const auto t = threshold_onset(p, o.threshold_factor, from);
+    const auto t = threshold_onset(p, factor, from);
     if (!t) return std::nullopt;
     if (confirmed(p, *t)) return t;
     from = static_cast<Index>(std::ceil(*t)) + p.m;
@@ -247,7 +373,7 @@ std::optional<Index> first_sta_lta(const Prepared& p, double dt, const PickOptio
 // Initial onset for the two-step methods and the screening window.
 std::optional<Index> coarse_onset(const Prepared& p, double dt, const PickOptions& o) {
   if (auto k = first_sta_lta(p, dt, o)) return k;
-  if (auto t = first_threshold(p, o)) return static_cast<Index>(*t);
+  if (auto t = first_threshold(p, o.threshold_factor)) return static_cast<Index>(*t);
   return std::nullopt;
 }
 
@@ -274,6 +400,29 @@ std::optional<std::pair<Index, Index>> screen(Prepared& p, double dt, const Pick
   return std::make_pair(*k0, end);
 }
 
+// Constant-fraction time on the rising edge of the lobe (run of one sign) that
+// holds the crossing at fractional index `crossing`.
+double cfd_onset(const Prepared& p, double crossing, double dt, const PickOptions& o) {
+  const Index k = std::clamp<Index>(static_cast<Index>(std::ceil(crossing)), 0, p.n - 1);
+  const double sgn = p.y[k] >= 0.0 ? 1.0 : -1.0;
+  const Index max_lobe = samples_of(o.lta_s, dt, 2);
+  Index b = k, e = k;
+  while (b > 0 && sgn * p.y[b - 1] > 0.0 && k - b < max_lobe) --b;
+  while (e + 1 < p.n && sgn * p.y[e + 1] > 0.0 && e - k < max_lobe) ++e;
+  double peak = 0.0;
+  for (Index i = k; i <= e; ++i) peak = std::max(peak, sgn * p.y[i]);
+  const double level = o.cfd_fraction * peak;
+  for (Index i = b; i <= e; ++i) {
+    const double c = sgn * p.y[i];
+    if (c >= level) {
+      if (i == 0) return 0.0;
+      const double a = sgn * p.y[i - 1];
+      return c > a ? static_cast<double>(i - 1) + (level - a) / (c - a) : static_cast<double>(i);
+    }
+  }
+  return crossing;
+}
+
 void validate(std::span<const double> x, double dt, const PickOptions& o) {
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw InputError("pick", "sampling interval must be positive");
@@ -283,6 +432,12 @@ void validate(std::span<const double> x, double dt, const PickOptions& o) {
     if (!(v > 0.0) || !std::isfinite(v)) throw InputError(name, "must be positive");
   };
   positive(o.threshold_factor, "threshold_factor");
+  positive(o.hit_factor, "hit_factor");
+  positive(o.excursion_ratio, "excursion_ratio");
+  if (!(o.noise_guard_s >= 0.0) || !std::isfinite(o.noise_guard_s))
+    throw InputError("noise_guard_s", "must be >= 0");
+  if (!(o.cfd_fraction > 0.0 && o.cfd_fraction <= 1.0))
+    throw InputError("cfd_fraction", "must be in (0, 1]");
   positive(o.sta_s, "sta_s");
   positive(o.lta_s, "lta_s");
   positive(o.aic_window_s, "aic_window_s");
@@ -301,16 +456,25 @@ void validate(std::span<const double> x, double dt, const PickOptions& o) {
 }  // namespace
 
 PickMethod parse_pick_method(std::string_view name) {
-  if (name == "aic") return PickMethod::aic;
-  if (name == "sta-lta" || name == "sta_lta") return PickMethod::sta_lta;
-  if (name == "threshold") return PickMethod::threshold;
-  if (name == "hinkley") return PickMethod::hinkley;
-  throw InputError("--method", "unknown pick method '" + std::string(name) +
-                                   "' (expected aic, sta-lta, threshold or hinkley)");
+  std::string n(name.substr(0, 40));
+  std::replace(n.begin(), n.end(), '_', '-');
+  if (n == "threshold-cfd") return PickMethod::threshold_cfd;
+  if (n == "threshold-aic") return PickMethod::threshold_aic;
+  if (n == "aic") return PickMethod::aic;
+  if (n == "sta-lta") return PickMethod::sta_lta;
+  if (n == "threshold") return PickMethod::threshold;
+  if (n == "hinkley") return PickMethod::hinkley;
+  throw InputError("--method", "unknown pick method '" + n +
+                                   "' (expected threshold-cfd, threshold-aic, threshold, "
+                                   "sta-lta, aic or hinkley)");
 }
 
 std::string to_string(PickMethod method) {
   switch (method) {
+    case PickMethod::threshold_cfd:
+      return "threshold-cfd";
+    case PickMethod::threshold_aic:
+      return "threshold-aic";
     case PickMethod::threshold:
       return "threshold";
     case PickMethod::sta_lta:
@@ -323,17 +487,33 @@ std::string to_string(PickMethod method) {
   return "unknown";
 }
 
-Pick pick_arrival(std::span<const double> x, double t0_s, double dt_s, const PickOptions& o) {
+Pick pick_arrival(std::span<const double> x, double t0_s, double dt_s, const PickOptions& o,
+                  std::optional<double> trigger_s) {
   validate(x, dt_s, o);
-  Prepared p = prepare(x, dt_s, o);
+  Prepared p = prepare(x, t0_s, dt_s, o, trigger_s);
   if (p.dead) return {};
   if (o.screen_s0 && !screen(p, dt_s, o)) return {};
 
   std::optional<double> onset;  // fractional sample index
   double sharpness = 1.0;
   switch (o.method) {
+    case PickMethod::threshold_cfd:
+      if (const auto c = first_threshold(p, o.hit_factor)) onset = cfd_onset(p, *c, dt_s, o);
+      break;
+    case PickMethod::threshold_aic: {
+      const auto c = first_threshold(p, o.hit_factor);
+      if (!c) break;
+      const auto k0 = static_cast<Index>(std::ceil(*c));
+      const Index lo = std::max<Index>(0, k0 - samples_of(0.5 * o.aic_window_s, dt_s, 8));
+      const Index hi = std::min(p.n, k0 + p.m + 1);
+      if (hi - lo < 8) break;
+      const WindowPick w = aic_onset(p, lo, hi);
+      onset = static_cast<double>(w.onset) - 0.5;
+      sharpness = w.sharpness;
+      break;
+    }
     case PickMethod::threshold:
-      onset = first_threshold(p, o);
+      onset = first_threshold(p, o.threshold_factor);
       break;
     case PickMethod::sta_lta:
       if (auto k = first_sta_lta(p, dt_s, o)) onset = static_cast<double>(*k);
@@ -369,7 +549,7 @@ std::vector<Arrival> pick_arrivals(const TraceSet& traces, const PickOptions& op
   for (Index i = 0; i < n; ++i) {
     try {
       const Trace& t = channels.traces[i];
-      const Pick pk = pick_arrival(t.samples, channels.t0_s, channels.dt_s, options);
+      const Pick pk = pick_arrival(t.samples, channels.t0_s, channels.dt_s, options, t.trigger_s);
       out[i] = Arrival{t.id, pk.arrival_s, pk.quality};
     } catch (...) {
 #pragma omp critical(hvi_pick_error)
@@ -381,9 +561,9 @@ std::vector<Arrival> pick_arrivals(const TraceSet& traces, const PickOptions& op
 }
 
 ScreenedTrace screen_first_arrival(std::span<const double> x, double t0_s, double dt_s,
-                                   const PickOptions& options) {
+                                   const PickOptions& options, std::optional<double> trigger_s) {
   validate(x, dt_s, options);
-  Prepared p = prepare(x, dt_s, options);
+  Prepared p = prepare(x, t0_s, dt_s, options, trigger_s);
   ScreenedTrace out;
   if (p.y.empty()) {
     out.samples.assign(x.begin(), x.end());
@@ -397,6 +577,13 @@ ScreenedTrace screen_first_arrival(std::span<const double> x, double t0_s, doubl
   }
   out.samples = std::move(p.y);
   return out;
+}
+
+NoiseWindow noise_window(std::span<const double> x, double t0_s, double dt_s,
+                         const PickOptions& options, std::optional<double> trigger_s) {
+  validate(x, dt_s, options);
+  const Window w = find_noise_window(x, t0_s, dt_s, options, trigger_s);
+  return {static_cast<std::size_t>(w.noise_end), static_cast<std::size_t>(w.search_from), w.source};
 }
 
 }  // namespace hvi::dsp

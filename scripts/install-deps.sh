@@ -5,7 +5,7 @@ packages=(
   build-essential cmake ninja-build pkg-config clang-format
   libfftw3-dev libeigen3-dev libopencv-dev libhdf5-dev libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libtomlplusplus-dev
-  nlohmann-json3-dev libfmt-dev
+  nlohmann-json3-dev libfmt-dev libsqlite3-dev libflac-dev libpugixml-dev ccache
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,16 +1,27 @@
 #!/usr/bin/env bash
 # The whole default test suite: release build (warnings as errors) and its tests,
-# then an ASan+UBSan build and its tests. Heavy studies (ctest label "heavy")
-# are left out; run them with: ctest --test-dir build/release -L heavy
+# then an ASan+UBSan build of the libraries, the command and the default test
+# executables (no benchmarks, no heavy studies: -DHVI_BENCH=OFF -DHVI_HEAVY_TESTS=OFF)
+# and its tests. Heavy studies
+# (ctest label "heavy") are left out; run them with: ctest --test-dir build/release -L heavy
+# Each phase prints its wall time; compiles go through ccache.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}  # ctest runs two tests at a time on 2 cores
+start=$SECONDS
+phase() { echo "== hvi test.sh: $1 done after $((SECONDS - start)) s"; }
 bash scripts/build.sh
+phase "release build"
 ctest --test-dir build/release -LE heavy --output-on-failure -j2 --timeout 900
+phase "release tests"
 if [ "${HVI_SKIP_SANITIZE:-0}" != 1 ]; then
   cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHVI_WERROR=ON \
-    -DHVI_SANITIZE=ON -DHVI_BENCH=OFF >/dev/null
+    -DHVI_SANITIZE=ON -DHVI_BENCH=OFF -DHVI_HEAVY_TESTS=OFF \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+    -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >/dev/null
   cmake --build build/sanitize -j"$(nproc)"
+  phase "sanitizer build"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build/sanitize -LE "heavy|nosanitize" --output-on-failure -j2 --timeout 1200
+  phase "sanitizer tests"
 fi

@@ -12,6 +12,7 @@
 
 #include "apps/hvi/analysis_output.hpp"
 #include "apps/hvi/commands.hpp"
+#include "apps/hvi/inputs.hpp"
 #include "apps/hvi/options.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -26,19 +27,20 @@ namespace {
 
 struct AnalyzeArgs {
   std::string traces;
+  std::string trai;
   std::string material;
   double thickness_m = 0.0;
   std::string sensors;
   std::string source;  // "Y,Z" in metres
   double distance_m = 0.0;
   double origin_s = 0.0;
-  std::string method = "aic";
+  std::string method = "threshold-cfd";
   std::string out;
   bool no_scalograms = false;
 };
 
 int run_analyze(const AnalyzeArgs& a) {
-  const TraceSet traces = io::read_traces(a.traces);
+  const TraceSet traces = load_traces(a.traces, a.trai);
   AnalysisRequest request;
   request.source_label = a.traces;
   if (!a.material.empty()) request.material = a.material;
@@ -48,11 +50,14 @@ int run_analyze(const AnalyzeArgs& a) {
   if (!a.source.empty()) {
     const auto source = parse_pair(a.source, "--source");
     std::filesystem::path sensors_path = a.sensors;
-    if (sensors_path.empty())
-      sensors_path = std::filesystem::path(a.traces).parent_path() / "sensors.csv";
+    if (sensors_path.empty()) {
+      const auto vaex = companion(a.traces, ".vaex");
+      sensors_path =
+          vaex ? *vaex : (std::filesystem::path(a.traces).parent_path() / "sensors.csv").string();
+    }
     if (!std::filesystem::exists(sensors_path))
       throw InputError("--source", "needs --sensors (no " + sensors_path.string() + ")");
-    const auto sensors = io::read_sensors(sensors_path);
+    const auto sensors = load_sensors(sensors_path.string());
     io::check_traces_match_sensors(traces, sensors, a.traces);
     for (const auto& s : sensors)
       request.distance_m[s.id] = std::hypot(s.y_m - source.first, s.z_m - source.second);
@@ -73,7 +78,10 @@ Runner add_analyze(CLI::App& app) {
       "analyze",
       "Per-trace first arrival, FFT spectra and Morlet scalograms (S0/A0 split for "
       "two-face gauges), with Rayleigh-Lamb curves when the plate is given");
-  cmd->add_option("traces", args->traces, "traces CSV or HDF5")->required();
+  cmd->add_option("traces", args->traces,
+                  "traces: CSV, HDF5 (hvi traces or a simulation's gauges.h5) or a Vallen .tradb")
+      ->required();
+  cmd->add_option("--trai", args->trai, "Vallen .tradb: the records to read, e.g. 1-4");
   cmd->add_option("--material", args->material, "plate material (data/materials/NAME.toml)");
   cmd->add_option("--thickness", args->thickness_m, "plate thickness (m)");
   cmd->add_option("--sensors", args->sensors,
@@ -81,7 +89,8 @@ Runner add_analyze(CLI::App& app) {
   cmd->add_option("--source", args->source, "source position Y,Z (m): distances for the curves");
   cmd->add_option("--distance", args->distance_m, "source distance (m) for every trace");
   cmd->add_option("--origin-time", args->origin_s, "time the source fired (s), default 0");
-  cmd->add_option("--method", args->method, "arrival picker: aic, sta-lta, threshold, hinkley");
+  cmd->add_option("--method", args->method,
+                  "arrival picker: threshold-cfd, threshold-aic, aic, sta-lta, threshold, hinkley");
   cmd->add_flag("--no-scalograms", args->no_scalograms, "spectra only");
   cmd->add_option("--out", args->out, "output directory")->required();
   return [args] { return run_analyze(*args); };

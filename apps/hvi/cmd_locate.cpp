@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/hvi/commands.hpp"
+#include "apps/hvi/inputs.hpp"
 #include "apps/hvi/options.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -25,7 +26,8 @@ namespace hvi::app {
 namespace {
 
 struct LocateArgs {
-  std::string sensors, arrivals, traces, out;
+  std::string sensors, arrivals, traces, out, trai;
+  PickFlags pick;
   std::string speed;
   std::string region;
   double pixel = 0.0;
@@ -51,11 +53,15 @@ Runner add_locate(CLI::App& app) {
   auto a = std::make_shared<LocateArgs>();
   CLI::App* cmd = app.add_subcommand(
       "locate", "Impact location: delay-and-sum image (Eq. 19) + Ceres refinement with error bars");
-  cmd->add_option("--sensors", a->sensors, "sensors CSV (id,y_m,z_m)")->required();
+  cmd->add_option("--sensors", a->sensors,
+                  "sensor positions: CSV (id,y_m,z_m), a VisualAE .vaex setup or a gauges.h5 "
+                  "(default for a .tradb: the .vaex beside it)");
   auto* arr = cmd->add_option("--arrivals", a->arrivals, "arrivals CSV (id,arrival_s,quality)");
   auto* tr = cmd->add_option("--traces", a->traces,
-                             "traces (.csv or .h5): first arrivals are picked (AIC, S0 screened) "
-                             "and written to DIR/arrivals.csv");
+                             "traces (.csv, .h5, gauges.h5 or a Vallen .tradb): first arrivals "
+                             "are picked (S0 screened) and written to DIR/arrivals.csv");
+  cmd->add_option("--trai", a->trai, "Vallen .tradb: the records to read, e.g. 1-4");
+  add_pick_flags(cmd, a->pick);
   arr->excludes(tr);
   tr->excludes(arr);
   cmd->add_option("--speed", a->speed, "plate (S0) speed in m/s, or 'auto' to estimate it")
@@ -110,16 +116,17 @@ Runner add_locate(CLI::App& app) {
     if (!a->near_field.empty()) opt.near_field = locate::read_shock_speed_profile(a->near_field);
     opt.screening.reject_outliers = !a->no_screen;
     opt.threads = a->threads;
-    opt.sensors_where = a->sensors;
 
-    const std::vector<Sensor> sensors = io::read_sensors(a->sensors);
+    std::string sensors_path;
+    const std::vector<Sensor> sensors =
+        sensors_for(a->sensors, a->traces, "--sensors", &sensors_path);
+    opt.sensors_where = sensors_path;
+    dsp::PickOptions po = pick_options(a->pick);
+    po.screen_s0 = true;
     std::vector<Arrival> arrivals;
     if (!a->traces.empty()) {
-      const TraceSet traces = io::read_traces(a->traces);
+      const TraceSet traces = load_traces(a->traces, a->trai);
       io::check_traces_match_sensors(traces, sensors, a->traces);
-      dsp::PickOptions po;
-      po.method = dsp::PickMethod::aic;
-      po.screen_s0 = true;
       arrivals = dsp::pick_arrivals(traces, po);
       opt.arrivals_where = a->traces + " (picked)";
     } else {

@@ -8,6 +8,8 @@
 #include <fmt/core.h>
 
 #include "apps/hvi/commands.hpp"
+#include "apps/hvi/inputs.hpp"
+#include "apps/hvi/options.hpp"
 #include "core/io.hpp"
 #include "dsp/pickers.hpp"
 
@@ -17,7 +19,8 @@ namespace {
 
 struct PickArgs {
   std::vector<std::string> traces;
-  std::string method = "aic";
+  std::string trai;
+  PickFlags flags;
   bool screen_s0 = false;
   dsp::PickOptions options;
   std::string out;
@@ -30,16 +33,14 @@ Runner add_pick(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "pick", "First-arrival (S0) times of each channel, with a quality in [0,1]");
   cmd->add_option("TRACES", args->traces,
-                  "traces file(s) (.csv, or .h5/.hdf5); several files must share one time base")
+                  "traces file(s): .csv, .h5/.hdf5 (hvi traces or a simulation's gauges.h5), or "
+                  "a Vallen .tradb; several CSV/HDF5 files must share one time base")
       ->required();
-  cmd->add_option("--method", args->method, "aic, sta-lta, threshold or hinkley")
-      ->capture_default_str();
+  cmd->add_option("--trai", args->trai, "Vallen .tradb: the records to read, e.g. 1-4 or 2,5");
+  add_pick_flags(cmd, args->flags);
   cmd->add_flag("--screen-s0", args->screen_s0,
                 "keep only the first-arrival packet before picking (paper, section 4.2)");
   dsp::PickOptions& o = args->options;
-  cmd->add_option("--pre-trigger", o.pre_trigger_s,
-                  "noise-only lead-in in s (0: first 10% of the record)")
-      ->capture_default_str();
   cmd->add_option("--threshold-factor", o.threshold_factor,
                   "threshold picker: multiple of the pre-trigger noise RMS")
       ->capture_default_str();
@@ -54,11 +55,9 @@ Runner add_pick(CLI::App& app) {
   cmd->add_option("--out", args->out, "output arrivals CSV (id,arrival_s,quality)")->required();
 
   return [args] {
-    dsp::PickOptions options = args->options;
-    options.method = dsp::parse_pick_method(args->method);  // InputError -> exit 2
+    dsp::PickOptions options = pick_options(args->flags, args->options);  // InputError -> exit 2
     options.screen_s0 = args->screen_s0;
-    const TraceSet traces = io::read_traces(
-        std::vector<std::filesystem::path>(args->traces.begin(), args->traces.end()));
+    const TraceSet traces = load_traces(args->traces, args->trai);
     const auto arrivals = dsp::pick_arrivals(traces, options);
     io::write_arrivals(args->out, arrivals);
     std::size_t picked = 0;

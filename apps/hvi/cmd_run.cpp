@@ -77,7 +77,7 @@ int run_pipeline(const RunArgs& a) {
 
   // First-arrival S0, screened (paper, section 4.2), then location.
   dsp::PickOptions pick;
-  pick.method = dsp::PickMethod::aic;
+  pick.method = dsp::PickMethod::threshold_cfd;
   pick.screen_s0 = true;
   const std::vector<Arrival> arrivals = dsp::pick_arrivals(traces, pick);
   io::write_arrivals(out / "arrivals.csv", arrivals);

@@ -49,4 +49,35 @@ std::string file_stem(const std::string& id) {
   return s.empty() ? "trace" : s;
 }
 
+void add_pick_flags(CLI::App* cmd, PickFlags& f) {
+  cmd->add_option("--method", f.method,
+                  "picker: threshold-cfd (hardware-style threshold crossing, timed at half the "
+                  "first lobe's peak), threshold-aic, threshold, sta-lta, aic or hinkley")
+      ->capture_default_str();
+  cmd->add_option("--pre-trigger", f.pre_trigger_s,
+                  "noise-only lead-in in s (default: the record's stated pre-trigger, else its "
+                  "quiet leading stretch)");
+  cmd->add_option("--band", f.band, "zero-phase Butterworth band-pass LO,HI in Hz before picking");
+  cmd->add_option("--hit-factor", f.hit_factor,
+                  "threshold-cfd/-aic detection level in noise RMS (a hardware hit threshold)")
+      ->capture_default_str();
+}
+
+dsp::PickOptions pick_options(const PickFlags& f, dsp::PickOptions o) {
+  o.method = dsp::parse_pick_method(f.method);
+  if (!std::isfinite(f.pre_trigger_s) || f.pre_trigger_s < 0.0 || f.pre_trigger_s > 10.0)
+    throw InputError("--pre-trigger", "expected a duration in [0, 10] s");
+  o.pre_trigger_s = f.pre_trigger_s;
+  if (!f.band.empty()) {
+    const auto band = parse_pair(f.band, "--band");
+    if (!(band.first > 0.0) || !(band.second > band.first))
+      throw InputError("--band", "expected 0 < LO < HI (Hz)");
+    o.band_hz = band;
+  }
+  if (!std::isfinite(f.hit_factor) || !(f.hit_factor >= 1.0) || f.hit_factor > 1e6)
+    throw InputError("--hit-factor", "expected a factor in [1, 1e6]");
+  o.hit_factor = f.hit_factor;
+  return o;
+}
+
 }  // namespace hvi::app

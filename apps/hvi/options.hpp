@@ -4,6 +4,10 @@
 #include <utility>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
+#include "dsp/pickers.hpp"
+
 namespace hvi::app {
 
 // A finite number, else InputError naming the option.
@@ -15,5 +19,16 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
                                std::size_t count);
 // A file-name-safe form of an id.
 std::string file_stem(const std::string& id);
+
+// The picker flags every command that picks arrivals takes (pick, locate, events).
+struct PickFlags {
+  std::string method = "threshold-cfd";
+  double pre_trigger_s = 0.0;
+  std::string band;  // "LO,HI" in Hz
+  double hit_factor = dsp::PickOptions{}.hit_factor;
+};
+void add_pick_flags(CLI::App* cmd, PickFlags& flags);
+// The options the flags ask for (InputError naming the flag otherwise).
+dsp::PickOptions pick_options(const PickFlags& flags, dsp::PickOptions base = {});
 
 }  // namespace hvi::app

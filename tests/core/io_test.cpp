@@ -149,7 +149,7 @@ TEST_F(IoTest, BrokenTraceFiles) {
     EXPECT_NE(msg.find(c.expect), std::string::npos) << c.name << ": " << msg;
   }
   const auto bad_h5 = file("bad.h5", "this is not hdf5");
-  EXPECT_NE(error_of([&] { hvi::io::read_traces(bad_h5); }).find("not an hvi traces HDF5 file"),
+  EXPECT_NE(error_of([&] { hvi::io::read_traces(bad_h5); }).find("not an HDF5 file"),
             std::string::npos);
 }
 

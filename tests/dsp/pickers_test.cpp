@@ -127,7 +127,7 @@ TEST(PickerAccuracy, SharpOnsetAicWithinTwoTenthsOfAMicrosecond) {
     o.s0_phase = [](double) { return 5585.0; };
     o.s0_pulse.centre_hz = 500e3;  // a 4 us burst: 1% -> 2% of the peak in 0.05 us
     const auto sig = synthesize_lamb(o);
-    const Pick p = pick_arrival(sig.noisy, 0.0, 1e-7, {});
+    const Pick p = pick_arrival(sig.noisy, 0.0, 1e-7, {.method = PickMethod::aic});
     ASSERT_TRUE(p.arrival_s);
     err.push_back(std::abs(*p.arrival_s - sig.s0_onset_s));
   }
@@ -215,7 +215,7 @@ TEST(PickerStability, LongTraceWithLateArrival) {
 
 TEST(PickerScreening, RemovesTheA0Part) {
   const auto sig = synthesize_lamb(record(40, 21));
-  PickOptions o;
+  PickOptions o{.method = PickMethod::aic};
   const ScreenedTrace s = screen_first_arrival(sig.noisy, 0.0, 1e-7, o);
   ASSERT_TRUE(s.start_s && s.end_s);
   const double a0_onset = envelope_onset_s(sig.a0, 0.0, 1e-7, 0.01);
@@ -262,7 +262,7 @@ TEST(PickerSet, PicksOneChannelPerGaugeOnTheS0Half) {
     set.traces.push_back(bottom);
   }
   set.traces.push_back(Trace{"dead", std::vector<double>(1000, 0.0)});
-  const auto arrivals = pick_arrivals(set, {});
+  const auto arrivals = pick_arrivals(set, {.method = PickMethod::aic});
   ASSERT_EQ(arrivals.size(), 3u);
   EXPECT_EQ(arrivals[0].id, "g10");
   EXPECT_EQ(arrivals[1].id, "g20");
@@ -284,6 +284,86 @@ TEST(PickerInput, RejectsBadSamplingAndSamples) {
   PickOptions o;
   o.trigger_ratio = 0.5;
   EXPECT_THROW(pick_arrival(std::vector<double>(100, 0.0), 0.0, 1e-7, o), InputError);
+}
+
+}  // namespace
+}  // namespace hvi::dsp
+
+namespace hvi::dsp {
+namespace {
+
+// A noise-free front as an explicit solver writes it: a smooth pulse whose
+// leading edge rises exponentially out of round-off for microseconds.
+std::vector<double> noise_free_front(double peak_s, double scale, std::size_t n = 1000) {
+  std::vector<double> x(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * 1e-7 - peak_s;
+    x[k] = -scale * std::exp(-0.5 * t * t / (0.7e-6 * 0.7e-6));
+  }
+  return x;
+}
+
+// threshold-cfd times the lobe at half its peak, whatever the gain: the same
+// pick at any amplitude, and not the precursor 2-3 us ahead of it.
+TEST(PickerThresholdCfd, NoiseFreeFrontIsTimedAtHalfItsPeakAtAnyGain) {
+  const double half = 0.7e-6 * std::sqrt(2.0 * std::log(2.0));  // half-max before the peak
+  for (double scale : {1e-9, 1.0, 1e6}) {
+    const auto x = noise_free_front(50e-6, scale);
+    const Pick p = pick_arrival(x, 0.0, 1e-7, {});
+    ASSERT_TRUE(p.arrival_s) << scale;
+    EXPECT_NEAR(*p.arrival_s, 50e-6 - half, 2e-9) << scale;
+    EXPECT_GT(p.quality, 0.9);
+    // The old rule (a threshold at 5 x the noise floor) fires in the precursor.
+    const Pick t = pick_arrival(x, 0.0, 1e-7, {.method = PickMethod::threshold});
+    ASSERT_TRUE(t.arrival_s);
+    EXPECT_LT(*t.arrival_s, 50e-6 - 2.5e-6);
+  }
+}
+
+// With noise, the first lobe above the hit level is the one timed; a weaker
+// record (farther sensor) of the same shape gives the same time.
+TEST(PickerThresholdCfd, NoisyLobeTimeDoesNotWalkWithAmplitude) {
+  std::mt19937_64 rng(3);
+  std::vector<double> times;
+  for (double scale : {1.0, 0.1}) {
+    auto x = noise_free_front(60e-6, scale);
+    add_white_noise(x, 1e-3, rng);
+    const Pick p = pick_arrival(x, 0.0, 1e-7, {});
+    ASSERT_TRUE(p.arrival_s);
+    times.push_back(*p.arrival_s);
+  }
+  EXPECT_NEAR(times[0], times[1], 0.05e-6);
+}
+
+TEST(PickerThresholdCfd, MethodNamesRoundTrip) {
+  for (auto m : {PickMethod::threshold_cfd, PickMethod::threshold_aic, PickMethod::threshold,
+                 PickMethod::sta_lta, PickMethod::aic, PickMethod::hinkley})
+    EXPECT_EQ(parse_pick_method(to_string(m)), m);
+  EXPECT_EQ(parse_pick_method("threshold_cfd"), PickMethod::threshold_cfd);
+  EXPECT_THROW(parse_pick_method("cfd"), InputError);
+}
+
+// The noise window: stated by the record when it can be, else the quiet lead-in.
+TEST(PickerNoiseWindow, TriggerThenLeadInThenTheWholeRecord) {
+  std::mt19937_64 rng(4);
+  std::vector<double> x(20000, 0.0);
+  add_white_noise(x, 1.0, rng);
+  for (std::size_t k = 12000; k < 12400; ++k) x[k] += 50.0 * std::sin(0.3 * static_cast<double>(k));
+  const NoiseWindow stated = noise_window(x, 0.0, 1e-7, {}, 1.1e-3);
+  EXPECT_EQ(stated.source, "trigger");
+  EXPECT_EQ(stated.noise_end, 11000u - 50u);  // the 5 us guard
+  const NoiseWindow lead = noise_window(x, 0.0, 1e-7, {}, std::nullopt);
+  EXPECT_EQ(lead.source, "lead-in");
+  EXPECT_LE(lead.noise_end, 12000u);
+  EXPECT_GT(lead.noise_end, 11900u);
+  const std::vector<double> quiet(x.begin(), x.begin() + 10000);
+  EXPECT_EQ(noise_window(quiet, 0.0, 1e-7, {}, std::nullopt).source, "whole record");
+  const Pick p = pick_arrival(x, 0.0, 1e-7, {});
+  ASSERT_TRUE(p.arrival_s);
+  EXPECT_NEAR(*p.arrival_s, 1.2e-3, 1e-6);
+  PickOptions o;
+  o.pre_trigger_s = 0.5e-3;
+  EXPECT_EQ(noise_window(x, 0.0, 1e-7, o, 1.1e-3).source, "option");
 }
 
 }  // namespace
