@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string>
 
 #include "core/io.hpp"
 #include "dsp/mode_split.hpp"
@@ -12,10 +13,11 @@ namespace hvi::dsp {
 namespace {
 
 ChannelAnalysis analyze_samples(const std::string& id, std::span<const double> x, double t0_s,
-                                double dt_s, const AnalysisOptions& options) {
+                                double dt_s, const AnalysisOptions& options,
+                                std::optional<double> trigger_s) {
   ChannelAnalysis out;
   out.id = id;
-  const Pick pick = pick_arrival(x, t0_s, dt_s, options.pick);
+  const Pick pick = pick_arrival(x, t0_s, dt_s, options.pick, trigger_s);
   out.arrival_s = pick.arrival_s;
   out.pick_quality = pick.quality;
   double sum2 = 0.0;
@@ -25,8 +27,10 @@ ChannelAnalysis analyze_samples(const std::string& id, std::span<const double> x
   }
   out.rms = x.empty() ? 0.0 : std::sqrt(sum2 / static_cast<double>(x.size()));
   SpectrumOptions spectrum_options = options.spectrum;
-  if (spectrum_options.zero_pad_to == 0 && options.spectrum_oversampling > 1) {
-    // Interpolated bins make peaks of short records readable; energies are unchanged.
+  if (spectrum_options.zero_pad_to == 0 && options.spectrum_oversampling > 1 &&
+      x.size() < (std::size_t{1} << 18)) {
+    // Interpolated bins make peaks of short records readable (a long one has
+    // fine bins already); energies are unchanged.
     std::size_t n = 1;
     while (n < x.size() * options.spectrum_oversampling) n <<= 1;
     spectrum_options.zero_pad_to = n;
@@ -43,7 +47,16 @@ ChannelAnalysis analyze_samples(const std::string& id, std::span<const double> x
     m.f_min_hz = options.scalogram_f_min_hz;
     m.f_max_hz = f_max;
     m.n_freq = options.scalogram_n_freq;
-    out.scalogram = MorletTransform(x.size(), dt_s, m).compute(x, t0_s);
+    std::size_t first = 0, count = x.size();
+    if (count > options.scalogram_max_samples && options.scalogram_max_samples >= 8) {
+      count = options.scalogram_max_samples;
+      if (pick.arrival_s) {
+        const double k = (*pick.arrival_s - t0_s) / dt_s - static_cast<double>(count) / 8.0;
+        first = static_cast<std::size_t>(std::clamp(k, 0.0, static_cast<double>(x.size() - count)));
+      }
+    }
+    out.scalogram = MorletTransform(count, dt_s, m)
+                        .compute(x.subspan(first, count), t0_s + static_cast<double>(first) * dt_s);
   }
   return out;
 }
@@ -52,7 +65,7 @@ ChannelAnalysis analyze_samples(const std::string& id, std::span<const double> x
 
 ChannelAnalysis analyze_channel(const Trace& trace, double t0_s, double dt_s,
                                 const AnalysisOptions& options) {
-  return analyze_samples(trace.id, trace.samples, t0_s, dt_s, options);
+  return analyze_samples(trace.id, trace.samples, t0_s, dt_s, options, trace.trigger_s);
 }
 
 Analysis analyze(const TraceSet& traces, const AnalysisOptions& options) {
@@ -86,7 +99,25 @@ Analysis analyze(const TraceSet& traces, const AnalysisOptions& options) {
     g.s0 = analyze_channel(pair.s0, traces.t0_s, traces.dt_s, options);
     AnalysisOptions a0_options = options;
     a0_options.pick.screen_s0 = false;  // A0 is not a first-arrival packet
+    const double t_end = traces.time(traces.samples() - 1);
+    const auto earliest = options.a0_earliest_s.find(gauge);
+    std::string note;
+    if (g.s0->arrival_s) {
+      const double from = *g.s0->arrival_s;
+      const double to = earliest != options.a0_earliest_s.end()
+                            ? std::max(earliest->second, from + 4.0 * traces.dt_s)
+                            : from + options.pick.screen_max_s;
+      a0_options.pick.noise_span_s = std::make_pair(from, to);
+      if (to >= t_end)
+        note = "not arrived: A0 cannot arrive before t = " + std::to_string(to * 1e6) +
+               " us and the record ends at " + std::to_string(t_end * 1e6) + " us";
+    }
     g.a0 = analyze_channel(pair.a0, traces.t0_s, traces.dt_s, a0_options);
+    if (!note.empty()) {
+      g.a0->arrival_s.reset();
+      g.a0->pick_quality = 0.0;
+      g.a0->note = note;
+    }
     // The gauge's first arrival is the S0 one (it leads, paper section 3.2).
     g.raw.arrival_s = g.s0->arrival_s;
     g.raw.pick_quality = g.s0->pick_quality;

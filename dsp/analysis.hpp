@@ -8,11 +8,20 @@
 //
 // Contract:
 //   arrival_s                  first-arrival pick (dsp/pickers.hpp), S0-screened
-//                              for a split pair; empty when the channel is dead
+//                              for a split pair; empty when the channel is dead.
+//                              The A0 half of a pair is picked after its S0
+//                              leakage: noise from the S0 arrival to the earliest
+//                              time A0 can arrive (a0_earliest_s: origin +
+//                              distance / A0's fastest group velocity, when the
+//                              plate and source are known; else the S0 arrival +
+//                              screen_max_s), search after it. An A0 that cannot
+//                              arrive before the record ends is "not arrived":
+//                              no time, quality 0, and `note` says why.
 //   peak_frequency_hz          maximum of the one-sided amplitude spectrum above
 //                              f_min (parabolic interpolation)
 //   energy_fraction_below_1mhz  sum of the energy spectral density below 1 MHz over
 //                              the total (rectangular window: Parseval-exact)
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +43,10 @@ struct AnalysisOptions {
   double scalogram_f_max_hz = 2e6;  // clipped to 0.45 of the sampling rate
   std::size_t scalogram_n_freq = 200;
   bool scalograms = true;
+  // A long record's scalogram covers this many samples from shortly (1/8 of
+  // them) before the first arrival, so a 20 ms record does not need gigabytes.
+  std::size_t scalogram_max_samples = 32768;
+  std::map<std::string, double> a0_earliest_s;  // per gauge id
 };
 
 struct ChannelAnalysis {
@@ -46,6 +59,7 @@ struct ChannelAnalysis {
   double peak_abs = 0.0;
   Spectrum spectrum;
   Scalogram scalogram;  // empty when options.scalograms is false
+  std::string note;     // why there is no arrival, when the physics says so
 };
 
 // One entry per gauge: a single-face channel, or a split pair with S0 and A0.

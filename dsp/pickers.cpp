@@ -119,12 +119,21 @@ struct Window {
   Index noise_end = 0, search_from = 0;
   const char* source = "";
   Index block = 0;  // > 0: noise statistics from the quiet blocks of this size only
+  Index noise_begin = 0;
 };
 
 Window find_noise_window(std::span<const double> x, double t0, double dt, const PickOptions& o,
                          std::optional<double> trigger_s) {
   const Index n = static_cast<Index>(x.size());
   const Index tenth = n / 10;
+  if (o.noise_span_s) {
+    auto at = [&](double t) {
+      const double k = std::clamp((t - t0) / dt, 0.0, static_cast<double>(n));
+      return static_cast<Index>(k);
+    };
+    const Index a = at(o.noise_span_s->first), b = at(o.noise_span_s->second);
+    return {b, b, "span", 0, std::min(a, b)};
+  }
   if (o.pre_trigger_s > 0.0) {
     const Index k = std::min(n, samples_of(o.pre_trigger_s, dt, 1));
     return {k, k, "option"};
@@ -159,10 +168,16 @@ Window find_noise_window(std::span<const double> x, double t0, double dt, const 
 // keeps 99 % of the blocks of white noise), so arrivals inside the window do
 // not inflate it.
 std::pair<double, double> noise_moments(std::span<const double> x, const Window& w) {
-  std::vector<Index> keep;
   if (w.block == 0) {
-    keep.push_back(0);
-  } else {
+    double mu = 0.0, s2 = 0.0;
+    const auto count = static_cast<double>(w.noise_end - w.noise_begin);
+    for (Index k = w.noise_begin; k < w.noise_end; ++k) mu += x[k];
+    mu /= count;
+    for (Index k = w.noise_begin; k < w.noise_end; ++k) s2 += (x[k] - mu) * (x[k] - mu);
+    return {mu, s2 / count};
+  }
+  std::vector<Index> keep;
+  {
     const Index b = w.block, blocks = w.noise_end / b;
     const double dc = lead_in_dc(x, b);
     std::vector<double> power(static_cast<std::size_t>(blocks));
@@ -173,7 +188,7 @@ std::pair<double, double> noise_moments(std::span<const double> x, const Window&
     for (Index j = 0; j < blocks; ++j)
       if (power[j] <= limit) keep.push_back(j);
   }
-  const Index len = w.block == 0 ? w.noise_end : w.block;
+  const Index len = w.block;
   double mu = 0.0, s2 = 0.0, count = 0.0;
   for (const Index j : keep)
     for (Index k = j * len; k < (j + 1) * len; ++k) {
@@ -191,7 +206,7 @@ Prepared prepare(std::span<const double> x, double t0, double dt, const PickOpti
   Prepared p;
   p.n = static_cast<Index>(x.size());
   const Window w = find_noise_window(x, t0, dt, o, trigger_s);
-  p.n_noise = w.noise_end;
+  p.n_noise = w.noise_end - w.noise_begin;
   p.n_pre = w.search_from;
   if (p.n_noise < 4 || p.n - p.n_pre < 4) return p;
   const auto [mu, var] = noise_moments(x, w);
@@ -447,6 +462,9 @@ void validate(std::span<const double> x, double dt, const PickOptions& o) {
   if (!(o.false_alarm > 0.0 && o.false_alarm < 0.5))
     throw InputError("false_alarm", "must be in (0, 0.5)");
   if (!(o.pre_trigger_s >= 0.0)) throw InputError("pre_trigger_s", "must be >= 0");
+  if (o.noise_span_s && !(std::isfinite(o.noise_span_s->first) &&
+                          std::isfinite(o.noise_span_s->second)))
+    throw InputError("noise_span_s", "must be finite times");
   if (!(o.screen_fraction > 0.0 && o.screen_fraction < 1.0))
     throw InputError("screen_fraction", "must be in (0, 1)");
   if (!(o.min_quality >= 0.0 && o.min_quality <= 1.0))

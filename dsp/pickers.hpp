@@ -7,7 +7,9 @@
 // they trade accuracy, robustness and cost differently (docs/pickers.md).
 //
 // Maths contract (x_k, k = 0..N-1, t_k = t0 + k dt)
-//   Noise window [0, n_w) and search start n_p (samples before n_p hold noise only):
+//   Noise window [n_0, n_w) and search start n_p (samples before n_p hold noise only;
+//   n_0 = 0 but for noise_span_s):
+//   - noise_span_s = (a, b): n_0 = (a - t0)/dt, n_w = n_p = (b - t0)/dt;
 //   - pre_trigger_s > 0: n_w = n_p = pre_trigger_s / dt (the user says so);
 //   - else the record states its trigger (a Vallen record's Pretrigger, as
 //     trigger_s): n_p = (trigger_s - t0) / dt - noise_guard_s / dt, n_w = n_p
@@ -94,6 +96,9 @@ std::string to_string(PickMethod method);  // the names above, with dashes
 struct PickOptions {
   PickMethod method = PickMethod::threshold_cfd;
   double pre_trigger_s = 0.0;   // 0: the record's stated trigger, else its quiet lead-in
+  // Noise between these absolute times, search after them (a later mode whose
+  // record holds the leakage of an earlier one); overrides pre_trigger_s.
+  std::optional<std::pair<double, double>> noise_span_s;
   double noise_guard_s = 5e-6;  // left out of the noise before a stated trigger
   double excursion_ratio = 10.0;
   std::optional<std::pair<double, double>> band_hz;  // zero-phase band-pass (lo, hi)
@@ -141,7 +146,7 @@ ScreenedTrace screen_first_arrival(std::span<const double> x, double t0_s, doubl
                                    std::optional<double> trigger_s = std::nullopt);
 
 // The noise window the pickers use, for reports: [0, noise_end) samples, and
-// where it came from ("option", "trigger", "lead-in", "whole record", "10 %").
+// where it came from ("span", "option", "trigger", "lead-in", "whole record", "10 %").
 struct NoiseWindow {
   std::size_t noise_end = 0;    // n_w
   std::size_t search_from = 0;  // n_p

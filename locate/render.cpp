@@ -20,7 +20,59 @@ double nice_length(double target) {
   return 10.0 * p;
 }
 
+// The 95 % ellipse of a located point (semi-axes sqrt(5.991 lambda)), at least
+// min_mm long so a tight one still shows; nothing when the covariance is unusable.
+void draw_ellipse(plot::Figure& fig, const Summary& s, double min_mm, const cv::Scalar& bgr) {
+  const double mm = 1e3;
+  if (!s.covariance_ok || !std::isfinite(s.sigma_y_m) || !std::isfinite(s.sigma_z_m)) return;
+  Eigen::Matrix2d c;
+  c << s.sigma_y_m * s.sigma_y_m, s.cov_yz_m2, s.cov_yz_m2, s.sigma_z_m * s.sigma_z_m;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(c);
+  const double k95 = std::sqrt(5.991);
+  const double a = k95 * std::sqrt(std::max(es.eigenvalues()(1), 0.0)) * mm;
+  const double b = k95 * std::sqrt(std::max(es.eigenvalues()(0), 0.0)) * mm;
+  const Eigen::Vector2d major = es.eigenvectors().col(1);
+  fig.ellipse(s.y_m * mm, s.z_m * mm, std::max(a, min_mm), std::max(b, min_mm),
+              std::atan2(major(1), major(0)), bgr, 2);
+}
+
 }  // namespace
+
+void render_events_png(const std::filesystem::path& path, const std::vector<EventMark>& events,
+                       const std::vector<Sensor>& sensors, const std::string& title) {
+  const double mm = 1e3;
+  double ylo = 1e300, yhi = -1e300, zlo = 1e300, zhi = -1e300;
+  auto grow = [&](double y, double z) {
+    if (!std::isfinite(y) || !std::isfinite(z)) return;
+    ylo = std::min(ylo, y), yhi = std::max(yhi, y), zlo = std::min(zlo, z), zhi = std::max(zhi, z);
+  };
+  for (const auto& sn : sensors) grow(sn.y_m, sn.z_m);
+  for (const auto& e : events) grow(e.summary->y_m, e.summary->z_m);
+  const double span = std::max({yhi - ylo, zhi - zlo, 1e-3});
+  const plot::Range xr{(ylo - 0.1 * span) * mm, (yhi + 0.1 * span) * mm};
+  const plot::Range yr{(zlo - 0.1 * span) * mm, (zhi + 0.1 * span) * mm};
+  plot::FigureOptions fo;
+  fo.width = 1000;
+  fo.height =
+      std::clamp(static_cast<int>(780.0 * (yr.hi - yr.lo) / (xr.hi - xr.lo)) + 190, 420, 1400);
+  fo.x_label = "y (mm)";
+  fo.y_label = "z (mm)";
+  fo.equal_aspect = true;
+  fo.title = title;
+  plot::Figure fig(xr, yr, fo);
+  for (const Sensor& sn : sensors)
+    fig.marker(sn.y_m * mm, sn.z_m * mm, plot::Marker::triangle, plot::colour::blue, 10, sn.id);
+  const double px_mm = (xr.hi - xr.lo) / fo.width;
+  for (const auto& e : events) {
+    draw_ellipse(fig, *e.summary, 2 * px_mm, plot::colour::orange);
+    fig.marker(e.summary->y_m * mm, e.summary->z_m * mm, plot::Marker::circle, plot::colour::orange,
+               6, std::to_string(e.number));
+  }
+  fig.legend({{"sensor", plot::colour::blue}, {"event, 95% ellipse", plot::colour::orange}});
+  const double bar = nice_length((xr.hi - xr.lo) / 6.0);
+  fig.scale_bar(bar, fmt::format("{:g} mm", bar));
+  fig.save_png(path);
+}
 
 void render_png(const std::filesystem::path& path, const Summary& s,
                 const std::vector<Sensor>& sensors, const RenderOptions& opt) {
@@ -90,19 +142,8 @@ void render_png(const std::filesystem::path& path, const Summary& s,
       outside.push_back("true point");
   }
   if (inside(s.y_m, s.z_m)) {
-    if (s.covariance_ok && std::isfinite(s.sigma_y_m) && std::isfinite(s.sigma_z_m)) {
-      Eigen::Matrix2d c;
-      c << s.sigma_y_m * s.sigma_y_m, s.cov_yz_m2, s.cov_yz_m2, s.sigma_z_m * s.sigma_z_m;
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(c);
-      const double k95 = std::sqrt(5.991);
-      const double a = k95 * std::sqrt(std::max(es.eigenvalues()(1), 0.0)) * mm;
-      const double b = k95 * std::sqrt(std::max(es.eigenvalues()(0), 0.0)) * mm;
-      const Eigen::Vector2d major = es.eigenvectors().col(1);
-      // At least 2 px on screen: a 10-um ellipse on a 400-mm map must still show.
-      const double px_mm = (xr.hi - xr.lo) / opt.width_px;
-      fig.ellipse(s.y_m * mm, s.z_m * mm, std::max(a, 2 * px_mm), std::max(b, 2 * px_mm),
-                  std::atan2(major(1), major(0)), plot::colour::orange, 2);
-    }
+    // At least 2 px on screen: a 10-um ellipse on a 400-mm map must still show.
+    draw_ellipse(fig, s, 2 * (xr.hi - xr.lo) / opt.width_px, plot::colour::orange);
     fig.marker(s.y_m * mm, s.z_m * mm, plot::Marker::circle, plot::colour::orange, 6);
   } else {
     outside.push_back("refined point");

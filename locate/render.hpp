@@ -35,4 +35,14 @@ struct RenderOptions {
 void render_png(const std::filesystem::path& path, const Summary& summary,
                 const std::vector<Sensor>& sensors, const RenderOptions& options = {});
 
+// Every located event of a test over the sensor layout (events.png): each
+// event's point with its number and 95 % ellipse (as above), sensors as
+// triangles; the region covers the sensors and the events, 10 % margin.
+struct EventMark {
+  int number = 0;
+  const Summary* summary = nullptr;
+};
+void render_events_png(const std::filesystem::path& path, const std::vector<EventMark>& events,
+                       const std::vector<Sensor>& sensors, const std::string& title);
+
 }  // namespace hvi::locate

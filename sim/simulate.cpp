@@ -7,6 +7,7 @@
 #include <csignal>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 
@@ -576,6 +577,7 @@ nlohmann::json SimulationSummary::to_json() const {
   j["sph_steps"] = sph_steps;
   j["fe_steps"] = fe_steps;
   j["end_time_s"] = end_time_s;
+  if (first_contact_s) j["first_contact_s"] = *first_contact_s;
   j["energy_error"] = energy_error;
   j["particles"] = particles;
   j["elements"] = elements;
@@ -626,6 +628,13 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   out.effects = effects(scene);
   if (model.sph) out.particles = model.sph->size();
   if (model.fe) out.elements = model.fe->elements();
+  if (model.sph && scene.projectile.velocity_m_s > 0.0) {
+    const auto& pr = scene.projectile;
+    const double r = pr.shape == Shape::sphere ? pr.diameter_m / 2 : pr.thickness_m / 2;
+    const double c = std::cos(pr.angle_deg * std::numbers::pi / 180.0);
+    out.first_contact_s =
+        std::max(0.0, ((r + scene.resolution.sph_spacing_m) * c - r) / (pr.velocity_m_s * c));
+  }
   if (model.sph && scene.projectile.shape == Shape::sphere)
     out.maiden_hole_diameter_m = maiden_hole_diameter_m(
         scene.projectile.diameter_m, scene.target.thickness_m, scene.projectile.velocity_m_s);

@@ -135,6 +135,9 @@ struct SimulationSummary {
   std::optional<double> hole_diameter_m;
   std::optional<double> maiden_hole_diameter_m;
   double failed_fraction = 0.0;  // target particles with damage >= 1
+  // When the projectile's surface meets the plate's front face (it starts one
+  // SPH spacing away along its path): the source time a location should find.
+  std::optional<double> first_contact_s;
   std::vector<GaugeSummary> gauges;
 
   // Full histories (also in gauges.h5).

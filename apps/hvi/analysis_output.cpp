@@ -7,6 +7,7 @@
 #include "apps/hvi/options.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/io.hpp"
 #include "core/material.hpp"
 #include "dsp/figures.hpp"
 
@@ -22,6 +23,7 @@ nlohmann::json channel_json(const dsp::ChannelAnalysis& c) {
   j["energy_fraction_below_1mhz"] = c.energy_fraction_below_1mhz;
   j["rms"] = c.rms;
   j["peak_abs"] = c.peak_abs;
+  if (!c.note.empty()) j["note"] = c.note;
   return j;
 }
 
@@ -41,7 +43,19 @@ nlohmann::json write_analysis(const TraceSet& traces, const AnalysisRequest& req
     curves = dsp::rayleigh_lamb(
         {m.longitudinal_speed_m_s(), m.shear_speed_m_s(), request.thickness_m}, d);
   }
-  const dsp::Analysis analysis = dsp::analyze(traces, request.options);
+  dsp::AnalysisOptions options = request.options;
+  if (curves) {
+    // The earliest an A0 packet can arrive: its fastest group velocity in the band.
+    double a0_max = 0.0;
+    for (const auto& p : curves->curve("A0")) a0_max = std::max(a0_max, p.group_m_s);
+    for (const auto& t : traces.traces) {
+      const std::string g = io::gauge_id(t.id);
+      std::optional<double> r = request.distance_all_m;
+      if (auto it = request.distance_m.find(g); it != request.distance_m.end()) r = it->second;
+      if (r && a0_max > 0.0) options.a0_earliest_s[g] = request.origin_s + *r / a0_max;
+    }
+  }
+  const dsp::Analysis analysis = dsp::analyze(traces, options);
   io::ensure_directory(out);
   const double f_max = std::min(2e6, 0.5 / traces.dt_s);
   nlohmann::json report;

@@ -111,6 +111,10 @@ int run_pipeline(const RunArgs& a) {
   summary["images"] = {{"location", "image.png"}, {"analysis", "analysis/"}};
   io::write_json(out / "summary.json", summary);
   for (const auto& w : where.warnings) fmt::print(stderr, "hvi run: warning: {}\n", w);
+  if (sim_summary.first_contact_s)
+    fmt::print("source time {:.3f} us (first contact {:.3f} us), speed {:.0f} m/s{}\n",
+               where.t0_s * 1e6, *sim_summary.first_contact_s * 1e6, where.speed_m_s,
+               where.speed_estimated ? " (estimated)" : "");
   fmt::print(
       "located ({:.2f}, {:.2f}) mm +- ({:.2f}, {:.2f}) mm; true ({:.2f}, {:.2f}) mm; error {:.3f} "
       "mm -> {}\n",
@@ -131,7 +135,7 @@ Runner add_run(CLI::App& app) {
   cmd->add_option("scene", a->scene, "scene deck (TOML), e.g. data/scenes/default.toml")
       ->required();
   cmd->add_option("--set", a->overrides, "override a scene key, e.g. projectile.angle_deg=32");
-  cmd->add_option("--out", a->out, "output directory")->required();
+  cmd->add_option("--out", a->out, "output directory (default: out/<scene file name>)");
   cmd->add_option(
       "--speed", a->speed,
       "location speed in m/s, or 'auto' (default: auto with 5 or more sensors, else the "
@@ -142,6 +146,8 @@ Runner add_run(CLI::App& app) {
   return [a] {
     if (!a->speed.empty() && a->speed != "auto" && !(parse_number(a->speed, "--speed") > 0.0))
       throw InputError("--speed", "expected a positive speed in m/s or 'auto'");
+    if (a->out.empty())
+      a->out = (std::filesystem::path("out") / std::filesystem::path(a->scene).stem()).string();
     return run_pipeline(*a);
   };
 }

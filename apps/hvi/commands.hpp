@@ -16,5 +16,7 @@ Runner add_analyze(CLI::App& app);
 Runner add_locate(CLI::App& app);
 Runner add_simulate(CLI::App& app);
 Runner add_run(CLI::App& app);
+Runner add_convert(CLI::App& app);
+Runner add_events(CLI::App& app);
 
 }  // namespace hvi::app

@@ -6,11 +6,17 @@
 #include <vector>
 
 #include <fmt/core.h>
+#include <glog/logging.h>
 
 #include "apps/hvi/commands.hpp"
 #include "core/error.hpp"
 
 int main(int argc, char** argv) {
+  // Ceres reports through glog; the command reports its own errors and
+  // warnings in one line each, so glog stays quiet below FATAL.
+  FLAGS_minloglevel = google::GLOG_FATAL;
+  FLAGS_logtostderr = true;
+  google::InitGoogleLogging(argv[0]);
   CLI::App app{"hvi: hypervelocity impact simulation, wave analysis and impact location"};
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, hvi::app::Runner>> commands;
@@ -25,6 +31,8 @@ int main(int argc, char** argv) {
   add(hvi::app::add_locate);
   add(hvi::app::add_simulate);
   add(hvi::app::add_run);
+  add(hvi::app::add_convert);
+  add(hvi::app::add_events);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
