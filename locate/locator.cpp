@@ -92,6 +92,90 @@ double chi2_quantile(int dof, double zq) {
   return k * c * c * c;
 }
 
+// chi2 at (y, z) minimised over t0 (fixed slowness) or over (t0, s), s clamped;
+// no allocation, as it runs on every point of the profile grid.
+double profile_chi2(const std::vector<Observation>& obs, const TravelTimeModel& model, double y,
+                    double z, bool auto_speed, double s_fixed, double s_min, double s_max) {
+  const bool near = model.has_near_field();
+  auto terms = [&](const Observation& o, double& a, double& e) {
+    const double d = std::hypot(y - o.y_m, z - o.z_m);
+    a = auto_speed ? model.time_s(d, 0.0) : model.time_s(d, s_fixed);
+    e = auto_speed ? (near ? model.dtime_ds(d) : d) : 0.0;
+  };
+  double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (const auto& o : obs) {
+    double a = 0.0, e = 0.0;
+    terms(o, a, e);
+    const double w = 1.0 / (o.sigma_s * o.sigma_s), t = o.arrival_s - a;
+    sw += w;
+    sx += w * e;
+    sy += w * t;
+    sxx += w * e * e;
+    sxy += w * e * t;
+  }
+  double s = 0.0;
+  if (auto_speed) {
+    const double det = sw * sxx - sx * sx;
+    s = det > 0.0 ? (sw * sxy - sx * sy) / det : 0.5 * (s_min + s_max);
+    s = std::clamp(s, s_min, s_max);
+  }
+  const double t0 = (sy - s * sx) / sw;
+  double chi2 = 0.0;
+  for (const auto& o : obs) {
+    double a = 0.0, e = 0.0;
+    terms(o, a, e);
+    const double r = (o.arrival_s - a - t0 - s * e) / o.sigma_s;
+    chi2 += r * r;
+  }
+  return chi2;
+}
+
+ProfileRegion map_profile(const std::vector<Observation>& obs, const TravelTimeModel& model,
+                          const RefineSummary& fit, bool auto_speed, double s_min, double s_max,
+                          double scale2, double sigma0, double* best_y, double* best_z) {
+  const auto t = clock_type::now();
+  ProfileRegion pr;
+  constexpr int kGrid = 81;
+  pr.grid = kGrid;
+  double half = 4.0 * sigma0;
+  const double s_fixed = 1.0 / fit.speed_m_s;
+  for (int pass = 0; pass <= 8; ++pass, half *= 2.0) {
+    const double step = 2.0 * half / (kGrid - 1);
+    std::vector<double> chi(kGrid * kGrid);
+    double lo = std::numeric_limits<double>::infinity();
+    int best = 0;
+    for (int j = 0; j < kGrid; ++j)
+      for (int i = 0; i < kGrid; ++i) {
+        const double y = fit.y_m - half + i * step, z = fit.z_m - half + j * step;
+        const int k = j * kGrid + i;
+        chi[k] = profile_chi2(obs, model, y, z, auto_speed, s_fixed, s_min, s_max);
+        if (chi[k] < lo) lo = chi[k], best = k;
+      }
+    pr.chi2_min = std::min(lo, fit.chi2);
+    *best_y = fit.y_m - half + (best % kGrid) * step;
+    *best_z = fit.z_m - half + (best / kGrid) * step;
+    bool edge = false;
+    pr.y_lo_m = pr.y_hi_m = fit.y_m;
+    pr.z_lo_m = pr.z_hi_m = fit.z_m;
+    for (int j = 0; j < kGrid; ++j)
+      for (int i = 0; i < kGrid; ++i) {
+        const double d = (chi[j * kGrid + i] - pr.chi2_min) / scale2;
+        if (d <= 4.0 && (i == 0 || j == 0 || i == kGrid - 1 || j == kGrid - 1)) edge = true;
+        if (d > 4.0) continue;
+        const double y = fit.y_m - half + i * step, z = fit.z_m - half + j * step;
+        pr.y_lo_m = std::min(pr.y_lo_m, y - 0.5 * step);
+        pr.y_hi_m = std::max(pr.y_hi_m, y + 0.5 * step);
+        pr.z_lo_m = std::min(pr.z_lo_m, z - 0.5 * step);
+        pr.z_hi_m = std::max(pr.z_hi_m, z + 0.5 * step);
+      }
+    pr.half_width_m = half;
+    pr.unbounded = edge;
+    if (!edge) break;
+  }
+  pr.seconds = seconds_since(t);
+  return pr;
+}
+
 const char* fusion_name(Fusion f) {
   return f == Fusion::sum ? "sum" : "product";
 }
@@ -222,6 +306,25 @@ Summary locate(const std::vector<Sensor>& sensors, const std::vector<Arrival>& a
   if (!fin.converged && std::isfinite(fin.cost))
     out.warnings.push_back("the refinement did not converge within its iteration limit");
 
+  // The profile likelihood around the fit (see the header); a clearly better
+  // point restarts the fit there.
+  const double s_min = 1.0 / opt.auto_speed_max_m_s, s_max = 1.0 / opt.auto_speed_min_m_s;
+  const double sigma0 =
+      std::max({std::isfinite(fin.sigma_y_m) ? fin.sigma_y_m : 0.0,
+                std::isfinite(fin.sigma_z_m) ? fin.sigma_z_m : 0.0, 2.0 * grid.pixel_m});
+  const double pre_scale2 =
+      fin.dof >= 1 && fin.chi2 > chi2_quantile(fin.dof, 3.0902) ? fin.chi2 / fin.dof : 1.0;
+  for (int restart = 0; restart < 3; ++restart) {
+    double by = fin.y_m, bz = fin.z_m;
+    out.profile =
+        map_profile(out.used, model, fin, auto_speed, s_min, s_max, pre_scale2, sigma0, &by, &bz);
+    refine_s += out.profile.seconds;
+    if (!(out.profile.chi2_min < fin.chi2 - 1.0)) break;
+    RefineSummary again = run_refine(out.used, by, bz, fin.speed_m_s, true);
+    if (!(again.chi2 < fin.chi2)) break;
+    fin = again;
+  }
+
   // Final image: without rejected sensors, at the final speed.
   if (!screened.rejected.empty() ||
       (auto_speed && std::abs(fin.speed_m_s - v_image) > 1e-3 * v_image)) {
@@ -283,6 +386,27 @@ Summary locate(const std::vector<Sensor>& sensors, const std::vector<Arrival>& a
   out.uncertainty_scale = std::sqrt(scale2);
   out.sigma_y_m = fin.sigma_y_m * out.uncertainty_scale;
   out.sigma_z_m = fin.sigma_z_m * out.uncertainty_scale;
+  if (std::isfinite(out.sigma_y_m) && std::isfinite(out.sigma_z_m)) {
+    const ProfileRegion& pr = out.profile;
+    const double lin_y = out.sigma_y_m, lin_z = out.sigma_z_m;
+    // Half the reach of the 2-sigma region: a skewed valley's long side counts.
+    const double py = 0.5 * std::max(pr.y_hi_m - fin.y_m, fin.y_m - pr.y_lo_m);
+    const double pz = 0.5 * std::max(pr.z_hi_m - fin.z_m, fin.z_m - pr.z_lo_m);
+    out.sigma_y_m = std::max(lin_y, py);
+    out.sigma_z_m = std::max(lin_z, pz);
+    if (out.sigma_y_m > 1.5 * lin_y || out.sigma_z_m > 1.5 * lin_z)
+      out.warnings.push_back(fmt::format(
+          "the likelihood is a curved valley here (source beside or outside the array, where "
+          "range trades off with time{}): sigmas from the profile likelihood, {:.3g} x {:.3g} mm "
+          "instead of {:.3g} x {:.3g} mm",
+          auto_speed ? " and speed" : "", out.sigma_y_m * 1e3, out.sigma_z_m * 1e3, lin_y * 1e3,
+          lin_z * 1e3));
+    if (pr.unbounded)
+      out.warnings.push_back(fmt::format(
+          "the arrivals do not bound the position: the 2-sigma region reaches {:.3g} m from the "
+          "fit",
+          pr.half_width_m));
+  }
   out.cov_yz_m2 = fin.covariance_ok ? fin.covariance(0, 1) * scale2 : 0.0;
   out.sigma_t0_s = fin.sigma_t0_s * out.uncertainty_scale;
   out.sigma_speed_m_s = auto_speed ? fin.sigma_speed_m_s * out.uncertainty_scale : 0.0;
@@ -355,6 +479,11 @@ nlohmann::json to_json(const Summary& s) {
                  {"z_max_m", g.z0_m + g.nz * g.pixel_m}};
   j["image_peak"]["value"] = s.image_peak.value;
   j["timing_s"] = {{"image", s.image_s}, {"refine", s.refine_s}, {"total", s.total_s}};
+  j["profile"] = {{"y_range_m", {s.profile.y_lo_m, s.profile.y_hi_m}},
+                  {"z_range_m", {s.profile.z_lo_m, s.profile.z_hi_m}},
+                  {"half_width_m", s.profile.half_width_m},
+                  {"unbounded", s.profile.unbounded},
+                  {"chi2_min", s.profile.chi2_min}};
   return j;
 }
 

@@ -23,6 +23,17 @@
 // observations.hpp. If the residuals are improbably large for those sigmas
 // (chi2 above its 99.9 % quantile for dof >= 1), the covariance is inflated by
 // chi2 / dof and a warning says so (`uncertainty_scale` > 1 in the JSON).
+// A linearised covariance misses curved valleys: a source beside or outside
+// the array, where range trades off with t0 and speed. So the profile
+// likelihood chi2_p(y, z) (ProfileRegion) is mapped on an 81 x 81 grid around
+// the fit, its half-width doubled from 4 sigma until the 2-sigma region
+// (chi2_p <= min + 4 scale) lies inside (at most 8 doublings); each sigma is
+// the larger of the covariance's and half the distance from the fit to the far
+// end of the 2-sigma region (chi2_p <= min + 4 scale) along that axis, plus half
+// a grid step (for a parabolic profile both are the same; a skewed valley's
+// long side is covered). A warning says when the profile widened the sigmas by over 1.5 x
+// or the region is unbounded; a grid point better than the fit by more than 1
+// restarts the refinement there (the fit had found a local minimum).
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,6 +70,18 @@ struct Candidate {
   double y_m = 0.0, z_m = 0.0, t0_s = 0.0, speed_m_s = 0.0, rms_residual_s = 0.0;
 };
 
+// The profile likelihood of the spot: chi2_p(y, z) = chi2 minimised over t0 (and
+// the speed with --speed auto, within its search range) at each point of a grid
+// around the fit, in closed form (both enter the arrival times linearly).
+struct ProfileRegion {
+  double y_lo_m = 0.0, y_hi_m = 0.0, z_lo_m = 0.0, z_hi_m = 0.0;  // chi2_p <= min + 4 scale
+  double half_width_m = 0.0;  // the grid's half-width around the fit
+  int grid = 0;               // points per side
+  bool unbounded = false;     // the 2-sigma region reaches the grid's largest extent
+  double chi2_min = 0.0;      // the lowest chi2_p on the grid
+  double seconds = 0.0;
+};
+
 struct Summary {
   double y_m = 0.0, z_m = 0.0;
   double sigma_y_m = 0.0, sigma_z_m = 0.0, cov_yz_m2 = 0.0;
@@ -76,6 +99,7 @@ struct Summary {
   Peak image_peak;
   Image image;                        // final image (used sensors, final speed)
   std::vector<Candidate> candidates;  // filled when the solution may be ambiguous
+  ProfileRegion profile;
   std::vector<std::string> warnings;
   double image_s = 0.0, refine_s = 0.0, total_s = 0.0;
   Fusion fusion = Fusion::sum;
