@@ -52,7 +52,7 @@ void centred_moving_mean(const std::vector<double>& v2, Index m, std::vector<dou
   const Index n = static_cast<Index>(v2.size());
   out.assign(v2.size(), 0.0);
   const Index half = m / 2;
-  // Window [k - half, k - half + m), clipped; the running sum is recomputed
+  // NoiseSpan [k - half, k - half + m), clipped; the running sum is recomputed
   // every 4096 steps so rounding cannot accumulate over 1e7 samples.
   double sum = 0.0;
   Index lo = 0, hi = 0;  // current window [lo, hi)
@@ -115,15 +115,15 @@ double lead_in_dc(std::span<const double> x, Index b) {
   return 0.5 * (means[3] + means[4]);
 }
 
-struct Window {
+struct NoiseSpan {
   Index noise_end = 0, search_from = 0;
   const char* source = "";
   Index block = 0;  // > 0: noise statistics from the quiet blocks of this size only
   Index noise_begin = 0;
 };
 
-Window find_noise_window(std::span<const double> x, double t0, double dt, const PickOptions& o,
-                         std::optional<double> trigger_s) {
+NoiseSpan find_noise_window(std::span<const double> x, double t0, double dt, const PickOptions& o,
+                            std::optional<double> trigger_s) {
   const Index n = static_cast<Index>(x.size());
   const Index tenth = n / 10;
   if (o.noise_span_s) {
@@ -156,7 +156,7 @@ Window find_noise_window(std::span<const double> x, double t0, double dt, const 
     const double e = block_power(x, j, b, dc);
     if (j >= 4 && e > o.excursion_ratio * ref.median()) {
       const Index end = (j - 1) * b;
-      return end >= 4 * b ? Window{end, 0, "lead-in", b} : Window{tenth, tenth, "10 %"};
+      return end >= 4 * b ? NoiseSpan{end, 0, "lead-in", b} : NoiseSpan{tenth, tenth, "10 %"};
     }
     ref.push(e);
   }
@@ -167,7 +167,7 @@ Window find_noise_window(std::span<const double> x, double t0, double dt, const 
 // blocks only (power about the DC at most 2.5 x the lower quartile, which
 // keeps 99 % of the blocks of white noise), so arrivals inside the window do
 // not inflate it.
-std::pair<double, double> noise_moments(std::span<const double> x, const Window& w) {
+std::pair<double, double> noise_moments(std::span<const double> x, const NoiseSpan& w) {
   if (w.block == 0) {
     double mu = 0.0, s2 = 0.0;
     const auto count = static_cast<double>(w.noise_end - w.noise_begin);
@@ -205,7 +205,7 @@ Prepared prepare(std::span<const double> x, double t0, double dt, const PickOpti
                  std::optional<double> trigger_s) {
   Prepared p;
   p.n = static_cast<Index>(x.size());
-  const Window w = find_noise_window(x, t0, dt, o, trigger_s);
+  const NoiseSpan w = find_noise_window(x, t0, dt, o, trigger_s);
   p.n_noise = w.noise_end - w.noise_begin;
   p.n_pre = w.search_from;
   if (p.n_noise < 4 || p.n - p.n_pre < 4) return p;
@@ -462,8 +462,8 @@ void validate(std::span<const double> x, double dt, const PickOptions& o) {
   if (!(o.false_alarm > 0.0 && o.false_alarm < 0.5))
     throw InputError("false_alarm", "must be in (0, 0.5)");
   if (!(o.pre_trigger_s >= 0.0)) throw InputError("pre_trigger_s", "must be >= 0");
-  if (o.noise_span_s && !(std::isfinite(o.noise_span_s->first) &&
-                          std::isfinite(o.noise_span_s->second)))
+  if (o.noise_span_s &&
+      !(std::isfinite(o.noise_span_s->first) && std::isfinite(o.noise_span_s->second)))
     throw InputError("noise_span_s", "must be finite times");
   if (!(o.screen_fraction > 0.0 && o.screen_fraction < 1.0))
     throw InputError("screen_fraction", "must be in (0, 1)");
@@ -600,7 +600,7 @@ ScreenedTrace screen_first_arrival(std::span<const double> x, double t0_s, doubl
 NoiseWindow noise_window(std::span<const double> x, double t0_s, double dt_s,
                          const PickOptions& options, std::optional<double> trigger_s) {
   validate(x, dt_s, options);
-  const Window w = find_noise_window(x, t0_s, dt_s, options, trigger_s);
+  const NoiseSpan w = find_noise_window(x, t0_s, dt_s, options, trigger_s);
   return {static_cast<std::size_t>(w.noise_end), static_cast<std::size_t>(w.search_from), w.source};
 }
 

@@ -15,6 +15,7 @@ namespace hvi::locate {
 namespace {
 
 using clock_type = std::chrono::steady_clock;
+constexpr double kMaxSensorSpan_m = 20.0;
 double seconds_since(clock_type::time_point t) {
   return std::chrono::duration<double>(clock_type::now() - t).count();
 }
@@ -176,6 +177,48 @@ ProfileRegion map_profile(const std::vector<Observation>& obs, const TravelTimeM
   return pr;
 }
 
+// Local minima of chi2_p on a 256-pixel grid over the whole region, lowest first,
+// at least `min_separation` from (y0, z0): starts for other basins.
+std::vector<std::pair<double, double>> basin_starts(const std::vector<Observation>& obs,
+                                                    const TravelTimeModel& model,
+                                                    const Region& region, bool auto_speed,
+                                                    double s_fixed, double s_min, double s_max,
+                                                    double y0, double z0, double min_separation,
+                                                    double chi2_limit) {
+  const double extent = std::max(region.y_max_m - region.y_min_m, region.z_max_m - region.z_min_m);
+  const Grid g = make_grid(region, extent / 256.0);
+  std::vector<double> chi(g.size());
+  for (int iz = 0; iz < g.nz; ++iz)
+    for (int iy = 0; iy < g.ny; ++iy)
+      chi[static_cast<std::size_t>(iz) * g.ny + iy] =
+          profile_chi2(obs, model, g.y(iy), g.z(iz), auto_speed, s_fixed, s_min, s_max);
+  std::vector<std::pair<double, std::pair<double, double>>> minima;
+  for (int iz = 0; iz < g.nz; ++iz)
+    for (int iy = 0; iy < g.ny; ++iy) {
+      const double c = chi[static_cast<std::size_t>(iz) * g.ny + iy];
+      if (!(c <= chi2_limit)) continue;
+      bool lowest = true;
+      for (int dz = -1; dz <= 1 && lowest; ++dz)
+        for (int dy = -1; dy <= 1; ++dy) {
+          const int jy = iy + dy, jz = iz + dz;
+          if ((dy || dz) && jy >= 0 && jz >= 0 && jy < g.ny && jz < g.nz &&
+              chi[static_cast<std::size_t>(jz) * g.ny + jy] < c) {
+            lowest = false;
+            break;
+          }
+        }
+      if (lowest && std::hypot(g.y(iy) - y0, g.z(iz) - z0) > min_separation)
+        minima.push_back({c, {g.y(iy), g.z(iz)}});
+    }
+  std::sort(minima.begin(), minima.end());
+  std::vector<std::pair<double, double>> out;
+  for (const auto& m : minima) {
+    if (out.size() >= 6) break;
+    out.push_back(m.second);
+  }
+  return out;
+}
+
 const char* fusion_name(Fusion f) {
   return f == Fusion::sum ? "sum" : "product";
 }
@@ -202,6 +245,18 @@ Summary locate(const std::vector<Sensor>& sensors, const std::vector<Arrival>& a
   if (!std::isfinite(opt.loss_scale) || !(opt.loss_scale > 0.0))
     throw InputError("--loss-scale", "must be positive");
 
+  // Positions are metres: a layout spanning more than any spacecraft panel is
+  // almost surely millimetres in a y_m column (an answer 329 m away otherwise).
+  double span = 0.0;
+  for (std::size_t i = 0; i < sensors.size(); ++i)
+    for (std::size_t j = i + 1; j < sensors.size(); ++j)
+      span = std::max(span,
+                      std::hypot(sensors[i].y_m - sensors[j].y_m, sensors[i].z_m - sensors[j].z_m));
+  if (span > kMaxSensorSpan_m)
+    throw InputError(opt.sensors_where,
+                     fmt::format("the sensors span {:.4g} m, more than a plate's {:g} m: y_m and "
+                                 "z_m are metres (were they written in millimetres?)",
+                                 span, kMaxSensorSpan_m));
   JoinResult joined =
       join_observations(sensors, arrivals, opt.uncertainty, opt.sensors_where, opt.arrivals_where);
   for (const auto& id : joined.dead) {
@@ -306,6 +361,35 @@ Summary locate(const std::vector<Sensor>& sensors, const std::vector<Arrival>& a
   if (!fin.converged && std::isfinite(fin.cost))
     out.warnings.push_back("the refinement did not converge within its iteration limit");
 
+  // Other basins of the likelihood over the whole region (see the header): a
+  // better one replaces the fit, those within 2 sigma are kept as alternatives.
+  std::vector<RefineSummary> alternatives;
+  {
+    const double s_lo = 1.0 / opt.auto_speed_max_m_s, s_hi = 1.0 / opt.auto_speed_min_m_s;
+    const double scale0 =
+        fin.dof >= 1 && fin.chi2 > chi2_quantile(fin.dof, 3.0902) ? fin.chi2 / fin.dof : 1.0;
+    const double lin = std::max({std::isfinite(fin.sigma_y_m) ? fin.sigma_y_m : 0.0,
+                                 std::isfinite(fin.sigma_z_m) ? fin.sigma_z_m : 0.0});
+    const double apart = std::max(3.0 * lin, 0.02 * extent);
+    const auto t = clock_type::now();
+    // The grid's chi2 sits above the basin's floor by up to ~1/4 per observation.
+    const double limit = fin.chi2 + 4.0 * scale0 + 0.25 * static_cast<double>(out.used.size());
+    const auto starts = basin_starts(out.used, model, region, auto_speed, 1.0 / fin.speed_m_s, s_lo,
+                                     s_hi, fin.y_m, fin.z_m, apart, limit);
+    refine_s += seconds_since(t);
+    for (const auto& [y, z] : starts) {
+      RefineSummary f = run_refine(out.used, y, z, fin.speed_m_s, true);
+      if (!std::isfinite(f.chi2) || !(f.chi2 <= fin.chi2 + 4.0 * scale0)) continue;
+      if (std::hypot(f.y_m - fin.y_m, f.z_m - fin.z_m) <= apart) continue;
+      bool is_new = true;
+      for (const auto& a : alternatives)
+        if (std::hypot(f.y_m - a.y_m, f.z_m - a.z_m) <= apart) is_new = false;
+      if (!is_new) continue;
+      if (f.chi2 < fin.chi2 - 1e-6) std::swap(f, fin);
+      alternatives.push_back(f);
+    }
+  }
+
   // The profile likelihood around the fit (see the header); a clearly better
   // point restarts the fit there.
   const double s_min = 1.0 / opt.auto_speed_max_m_s, s_max = 1.0 / opt.auto_speed_min_m_s;
@@ -365,6 +449,10 @@ Summary locate(const std::vector<Sensor>& sensors, const std::vector<Arrival>& a
           cands.size()));
   }
 
+  if (!alternatives.empty() && out.candidates.empty())
+    out.candidates.push_back({fin.y_m, fin.z_m, fin.t0_s, fin.speed_m_s, fin.rms_residual_s});
+  for (const auto& a : alternatives)
+    out.candidates.push_back({a.y_m, a.z_m, a.t0_s, a.speed_m_s, a.rms_residual_s});
   out.y_m = fin.y_m;
   out.z_m = fin.z_m;
   out.t0_s = fin.t0_s;
@@ -401,6 +489,16 @@ Summary locate(const std::vector<Sensor>& sensors, const std::vector<Arrival>& a
           "instead of {:.3g} x {:.3g} mm",
           auto_speed ? " and speed" : "", out.sigma_y_m * 1e3, out.sigma_z_m * 1e3, lin_y * 1e3,
           lin_z * 1e3));
+    for (const auto& a : alternatives) {
+      // 2 sigma reach the other solution and its own scatter.
+      out.sigma_y_m = std::max(out.sigma_y_m, 0.5 * std::abs(a.y_m - fin.y_m) + lin_y);
+      out.sigma_z_m = std::max(out.sigma_z_m, 0.5 * std::abs(a.z_m - fin.z_m) + lin_z);
+      out.warnings.push_back(fmt::format(
+          "another solution fits within 2 sigma (chi2 {:.2f} vs {:.2f}): ({:.4f}, {:.4f}) m{}; "
+          "the sigmas cover both",
+          a.chi2, fin.chi2, a.y_m, a.z_m,
+          auto_speed ? fmt::format(" at {:.0f} m/s", a.speed_m_s) : std::string()));
+    }
     if (pr.unbounded)
       out.warnings.push_back(fmt::format(
           "the arrivals do not bound the position: the 2-sigma region reaches {:.3g} m from the "

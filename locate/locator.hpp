@@ -106,6 +106,7 @@ struct Summary {
 };
 
 // Throws InputError for bad inputs (named by options.*_where or the option),
+// sensors spanning more than 20 m (millimetres in a metre column),
 // fewer than 3 usable sensors (4 with --speed auto), or a bad speed (outside
 // 10 m/s .. 100 km/s, or not finite).
 Summary locate(const std::vector<Sensor>& sensors, const std::vector<Arrival>& arrivals,

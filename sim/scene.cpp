@@ -476,6 +476,9 @@ void resolve_and_validate(Scene& s, Context& ctx, const Pending& pending) {
   const auto& t = s.target;
   check(t.thickness_m > 0.0, ctx, "target.thickness_m",
         "expected a thickness > 0 in m, got " + fmt_m(t.thickness_m));
+  check(t.thickness_m <= 0.1, ctx, "target.thickness_m",
+        "a thin plate is at most 0.1 m thick, got " + fmt_m(t.thickness_m) +
+            " (keys are in metres: was it written in millimetres?)");
   check(t.size_y_m > 0.0, ctx, "target.size_y_m",
         "expected a size > 0 in m, got " + fmt_m(t.size_y_m));
   check(t.size_z_m > 0.0, ctx, "target.size_z_m",

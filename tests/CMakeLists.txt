@@ -3,8 +3,10 @@
 # the default run (scripts/test.sh) leaves them out.
 include(GoogleTest)
 
-set(hvi_test_defs HVI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HVI_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-                  HVI_EXE="$<TARGET_FILE:hvi>")
+set(hvi_test_defs HVI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HVI_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+if(HVI_APPS)
+  list(APPEND hvi_test_defs HVI_EXE="$<TARGET_FILE:hvi>")
+endif()
 
 function(hvi_add_tests module)
   file(GLOB all CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
@@ -35,9 +37,15 @@ function(hvi_add_tests module)
   endforeach()
 endfunction()
 
+# Files whose file-local helpers share names with another file's (unity batches).
+set_source_files_properties(dsp/spectrum_test.cpp sim/models_test.cpp locate/auto_speed_test.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+
 hvi_add_tests(core hvi::core)
 hvi_add_tests(dsp hvi::dsp)
 hvi_add_tests(locate hvi::locate)
 hvi_add_tests(sim hvi::sim)
 hvi_add_tests(vallen hvi::vallen hvi::dsp hvi::locate)
-hvi_add_tests(e2e hvi::dsp hvi::locate hvi::sim hvi::vallen)
+if(HVI_APPS)
+  hvi_add_tests(e2e hvi::dsp hvi::locate hvi::sim hvi::vallen)
+endif()

@@ -73,6 +73,11 @@ Runner add_dispersion(CLI::App& app) {
     if (!std::isfinite(plate.thickness_m) || !(plate.thickness_m > 0.0))
       throw InputError("--thickness",
                        fmt::format("must be positive (m), got {}", plate.thickness_m));
+    if (plate.thickness_m > 0.1)
+      throw InputError("--thickness",
+                       fmt::format("a thin plate is at most 0.1 m thick, got {} m (the value is in "
+                                   "metres: 0.002 for 2 mm)",
+                                   plate.thickness_m));
     if (!std::isfinite(args->f_min_hz) || !(args->f_min_hz > 0.0))
       throw InputError("--fmin",
                        fmt::format("must be a positive frequency (Hz), got {}", args->f_min_hz));

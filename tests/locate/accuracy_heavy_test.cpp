@@ -67,3 +67,38 @@ TEST(AccuracyHeavy, Calibration2000Trials) {
 
 }  // namespace
 }  // namespace hvi::locate
+
+namespace hvi::locate {
+namespace {
+
+// docs/measured.md: location error vs sensor count with the speed known and
+// free: rings of 4-8 sensors (radius 0.15 m), sources inside (r = 0.05 m) and
+// outside (r = 0.25 m), 0.1 us pick noise, 300 trials each.
+TEST(AccuracyHeavy, SensorCountKnownAndFreeSpeed) {
+  fmt::print(
+      "| sensors | source | speed | median (mm) | p95 (mm) | 2-sigma coverage y / z | ms per "
+      "location |\n|---|---|---|---|---|---|---|\n");
+  unsigned seed = 500;
+  for (int n : {4, 5, 6, 8})
+    for (double r : {0.05, 0.25})
+      for (bool known : {true, false}) {
+        if (!known && n < 5) continue;  // 4 unknowns need 5 sensors to be over-determined
+        Options opt;
+        if (known) opt.speed_m_s = testing::kSpeed;
+        opt.pixel_m = 1e-3;
+        opt.region = Region{-0.35, 0.35, -0.35, 0.35};
+        const McResult m = monte_carlo(testing::ring_sensors(n, 0.15), r * std::cos(0.7),
+                                       r * std::sin(0.7), 0.1e-6, 300, seed++, opt);
+        fmt::print("| {} | {} | {} | {:.3f} | {:.3f} | {:.3f} / {:.3f} | {:.1f} |\n", n,
+                   r < 0.1 ? "inside" : "outside", known ? "known" : "free", m.median_m * 1e3,
+                   m.p95_m * 1e3, m.cover_y, m.cover_z, m.image_ms + m.refine_ms);
+        // A ring with the speed free has an exact twin of every source (its inverse
+        // point at another speed): the locator reports both and widens the sigmas.
+        const double floor = !known && r > 0.15 ? 0.8 : 0.9;
+        EXPECT_GT(m.cover_y, floor);
+        EXPECT_GT(m.cover_z, floor);
+      }
+}
+
+}  // namespace
+}  // namespace hvi::locate

@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/release_only.hpp"
+
 #include "sim/hugoniot.hpp"
 #include "sim/scene.hpp"
 #include "sim/simulate.hpp"
@@ -100,6 +102,7 @@ TEST(SphereImpact, CoarseSphOnlyPerforatesAndTheShockDecaysToTheBulkSpeed) {
 // matters is the spall strength, about 1.2-1.5 GPa for 2024 aluminium in
 // plate-impact tests (Kanel et al.); the default scene names the lower end.
 TEST(SphereImpact, HoleDiameterNearMaidenWithTheSpallStrength) {
+  HVI_RELEASE_ONLY("50 s under ASan; the failure model runs there in CoarseSphOnlyPerforates...");
   const auto& spall = coarse_run().s;
   ASSERT_DOUBLE_EQ(coarse_run().scene.target.material.failure_stress_pa, 1.2e9);
   const Scene scene =

@@ -9,7 +9,9 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include "tests/release_only.hpp"
 
 #include "core/error.hpp"
 #include "core/material.hpp"
@@ -187,6 +189,8 @@ TEST(Tie, PlanePulseThroughATiedBarReflectionTransmissionAndStability) {
 // FE strip's speed, and at 0.25 mm particles and elements (8 layers) the
 // tied interface reflects 4.7 % of the pulse's amplitude.
 TEST(Tie, PlanePulseReflectsUnderFivePercentWithTheKernelCorrection) {
+  HVI_RELEASE_ONLY(
+      "110 s under ASan; the corrected pair pass runs there in the SphKernelCorrection tests");
   const BarResult b = plane_pulse_bar(0.25e-3, 0.25e-3, 3e-3, 2e-3, 1.0, true);
   std::printf(
       "tie bar, kernel correction: %zu steps, reflected %.2f %%, transmitted %.3f, SPH delay "
