@@ -20,7 +20,7 @@ if [ "${HVI_SKIP_SANITIZE:-0}" != 1 ]; then
     -DHVI_SANITIZE=ON -DHVI_APPS=OFF -DHVI_BENCH=OFF -DHVI_HEAVY_TESTS=OFF -DHVI_UNITY=ON \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
     -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >/dev/null
-  cmake --build build/sanitize -j"$(nproc)"
+  cmake --build build/sanitize -j"$(nproc --all)"
   phase "sanitizer build"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build/sanitize -LE "heavy|nosanitize" --output-on-failure -j2 --timeout 1200

@@ -29,6 +29,13 @@ TEST(PaperHeavy, DefaultSceneNormalLocatedWithin1mm) {
   std::printf("default normal: error %.3f mm, cpu %.0f s, wall %.0f s\n", err * 1e3,
               r.summary.at("cpu_s").get<double>(), r.summary.at("wall_s").get<double>());
   EXPECT_LT(err, 1e-3);
+  // The noise-free traces are timed at the front, not its numerical precursor:
+  // the fitted source time is the first contact within 0.3 us (issue 9).
+  const double contact = r.summary.at("first_contact_s").get<double>();
+  const double t0 = r.summary.at("location").at("t0_s").get<double>();
+  std::printf("default normal: source time %.3f us, first contact %.3f us\n", t0 * 1e6,
+              contact * 1e6);
+  EXPECT_NEAR(t0, contact, 0.3e-6);
 }
 
 TEST(PaperHeavy, DefaultSceneObliqueLocatedWithin1mm) {
