@@ -8,11 +8,25 @@
 
 namespace hvi {
 
+// A message fit for one line: control characters become spaces and a piece
+// longer than `limit` keeps its head and tail (a 2 MB CSV line quoted whole
+// would otherwise be the "one line" of the error).
+inline std::string one_line(const std::string& text, std::size_t limit) {
+  std::string s = text;
+  for (char& c : s)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+  if (s.size() <= limit) return s;
+  const std::size_t keep = limit / 2;
+  return s.substr(0, keep) + " [... " + std::to_string(s.size() - 2 * keep) + " characters ...] " +
+         s.substr(s.size() - keep);
+}
+
 class InputError : public std::runtime_error {
  public:
   // where: a file name, a "file:line", a scene key, or a command-line option.
   InputError(const std::string& where, const std::string& what)
-      : std::runtime_error(where.empty() ? what : where + ": " + what) {}
+      : std::runtime_error(where.empty() ? one_line(what, 600)
+                                         : one_line(where, 300) + ": " + one_line(what, 600)) {}
   InputError(const std::string& file, std::size_t line, const std::string& what)
       : InputError(file + ":" + std::to_string(line), what) {}
 };

@@ -263,6 +263,25 @@ Summary locate(const std::vector<Sensor>& sensors, const std::vector<Arrival>& a
     out.rejections.push_back({id, "dead", 0.0, 0.0});
     out.sensors_rejected.push_back(id);
   }
+  // Times a wave could take: absolute times within 1e8 s (double keeps 0.1 ns
+  // there) and a spread no wave slower than 10 m/s could exceed across the array.
+  if (!joined.live.empty()) {
+    double lo = joined.live.front().arrival_s, hi = lo;
+    for (const auto& o : joined.live) {
+      if (std::abs(o.arrival_s) > 1e8)
+        throw InputError(opt.arrivals_where,
+                         fmt::format("arrival of '{}' at {:.4g} s: times must be within 1e8 s "
+                                     "(subtract the test's start)",
+                                     o.id, o.arrival_s));
+      lo = std::min(lo, o.arrival_s), hi = std::max(hi, o.arrival_s);
+    }
+    const double longest = std::max(span, 1e-3) / 10.0;
+    if (hi - lo > longest)
+      throw InputError(opt.arrivals_where,
+                       fmt::format("arrivals spread over {:.4g} s, more than any wave slower than "
+                                   "10 m/s needs across the sensors ({:.3g} s): not one event",
+                                   hi - lo, longest));
+  }
   const std::size_t p = auto_speed ? 4 : 3;
   if (joined.live.size() < 3 || joined.live.size() < p) {
     std::string dead;

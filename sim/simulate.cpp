@@ -522,9 +522,11 @@ void write_outputs(const Scene& scene, const SimulationSummary& s,
 }
 
 std::atomic<bool> g_interrupt{false};  // set by the signal handler only
+std::atomic<int> g_signal{0};
 std::atomic<int> g_guards{0};
 void on_signal(int sig) {
   if (g_interrupt.load()) std::signal(sig, SIG_DFL);  // a second ^C kills
+  g_signal.store(sig);
   g_interrupt.store(true);
 }
 
@@ -535,6 +537,7 @@ void on_signal(int sig) {
 InterruptGuard::InterruptGuard() {
   if (g_guards.fetch_add(1) == 0) {
     g_interrupt.store(false);
+    g_signal.store(0);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
   }
@@ -550,6 +553,9 @@ const std::atomic<bool>* InterruptGuard::flag() const {
 }
 bool InterruptGuard::requested() const {
   return g_interrupt.load();
+}
+int InterruptGuard::exit_code() const {
+  return g_interrupt.load() ? 128 + (g_signal.load() ? g_signal.load() : SIGINT) : 0;
 }
 
 nlohmann::json SimulationSummary::to_json() const {

@@ -163,6 +163,8 @@ class InterruptGuard {
   InterruptGuard& operator=(const InterruptGuard&) = delete;
   const std::atomic<bool>* flag() const;
   bool requested() const;
+  // 128 + the signal that asked to stop (130 for SIGINT, 143 for SIGTERM), 0 if none.
+  int exit_code() const;
 };
 
 }  // namespace hvi::sim

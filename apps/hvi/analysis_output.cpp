@@ -37,8 +37,9 @@ nlohmann::json write_analysis(const TraceSet& traces, const AnalysisRequest& req
       throw InputError("--thickness",
                        "expected a positive plate thickness in metres with --material");
     if (request.thickness_m > 0.1)
-      throw InputError("--thickness", "a thin plate is at most 0.1 m thick (the value is in "
-                                      "metres: 0.002 for 2 mm)");
+      throw InputError("--thickness",
+                       "a thin plate is at most 0.1 m thick (the value is in "
+                       "metres: 0.002 for 2 mm)");
     const Material m = load_material(*request.material);
     dsp::DispersionOptions d;
     d.f_max_hz = std::min(2e6, 0.5 / traces.dt_s);

@@ -87,8 +87,10 @@ Runner add_analyze(CLI::App& app) {
   cmd->add_option("--sensors", args->sensors,
                   "sensors CSV (default: sensors.csv beside the traces) for --source");
   cmd->add_option("--source", args->source, "source position Y,Z (m): distances for the curves");
-  cmd->add_option("--distance", args->distance_m, "source distance (m) for every trace");
-  cmd->add_option("--origin-time", args->origin_s, "time the source fired (s), default 0");
+  cmd->add_option("--distance", args->distance_m, "source distance (m) for every trace")
+      ->check(finite_number());
+  cmd->add_option("--origin-time", args->origin_s, "time the source fired (s), default 0")
+      ->check(finite_number());
   cmd->add_option("--method", args->method,
                   "arrival picker: threshold-cfd, threshold-aic, aic, sta-lta, threshold, hinkley");
   cmd->add_flag("--no-scalograms", args->no_scalograms, "spectra only");

@@ -27,7 +27,14 @@ struct DispersionArgs {
   double ct_m_s = std::nan("");
   std::vector<std::string> modes = {"S0", "S1", "S2", "A0", "A1", "A2"};
   std::string out;
+  bool force = false;
 };
+
+// Work bounds (EPYC, one core): the default 500 points to f d = 4 MHz mm take
+// 0.8 s, 500 points to 200 MHz mm 5.8 s, 1e5 points 1.9 s; beyond these a run
+// goes on for minutes (root brackets grow with f d) unless --force says so.
+constexpr double kMaxFd_hz_m = 1e5;  // 100 MHz mm
+constexpr std::size_t kMaxPoints = 200'000;
 
 }  // namespace
 
@@ -49,6 +56,8 @@ Runner add_dispersion(CLI::App& app) {
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--out", args->out, "output CSV (f_hz,mode,phase_m_s,group_m_s)")->required();
+  cmd->add_flag("--force", args->force,
+                "allow more than 200000 points or f_max x thickness above 100 MHz mm");
   cl->excludes(material);
   ct->excludes(material);
 
@@ -86,6 +95,18 @@ Runner add_dispersion(CLI::App& app) {
                                              args->f_max_hz));
     if (args->points < 2 || args->points > 10'000'000)
       throw InputError("--points", fmt::format("must be in [2, 1e7], got {}", args->points));
+    if (!args->force && args->points > kMaxPoints)
+      throw InputError(
+          "--points",
+          fmt::format("{} points would take minutes (about {:.0f} s); "
+                      "at most {} without --force",
+                      args->points, 1.9e-5 * static_cast<double>(args->points), kMaxPoints));
+    if (!args->force && args->f_max_hz * plate.thickness_m > kMaxFd_hz_m)
+      throw InputError("--fmax",
+                       fmt::format("f_max x thickness = {:.4g} MHz mm has hundreds of "
+                                   "modes and would run for minutes; at most {:g} MHz mm "
+                                   "without --force",
+                                   args->f_max_hz * plate.thickness_m * 1e-3, kMaxFd_hz_m * 1e-3));
     if (cl->count() > 0) {
       try {
         dsp::validate_plate(plate);

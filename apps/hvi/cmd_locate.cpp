@@ -83,7 +83,9 @@ Runner add_locate(CLI::App& app) {
   cmd->add_flag("--no-screen", a->no_screen, "do not reject outlier sensors");
   cmd->add_option("--true-y", a->true_y, "true impact y in m (drawn on the image)");
   cmd->add_option("--true-z", a->true_z, "true impact z in m (drawn on the image)");
-  cmd->add_option("--threads", a->threads, "image threads (0: all)")->capture_default_str();
+  cmd->add_option("--threads", a->threads, "image threads (0: all)")
+      ->capture_default_str()
+      ->check(thread_count());
   cmd->add_option("--out", a->out, "output directory")->required();
 
   return [a] {

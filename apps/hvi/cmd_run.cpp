@@ -54,7 +54,7 @@ int run_pipeline(const RunArgs& a) {
              sim_summary.steps, sim_summary.particles, sim_summary.elements, sim_summary.wall_s);
   if (sim_summary.interrupted) {
     fmt::print(stderr, "hvi: interrupted during the simulation; partial results in {}\n", a.out);
-    return 130;
+    return interrupt.exit_code();
   }
   const TraceSet& traces = sim_summary.traces;
   if (traces.traces.empty())
@@ -74,6 +74,11 @@ int run_pipeline(const RunArgs& a) {
   }
   request.options.scalograms = !a.no_scalograms;
   write_analysis(traces, request, out / "analysis");
+  // ^C (or SIGTERM) after the simulation stops between stages: each output is whole.
+  if (interrupt.requested()) {
+    fmt::print(stderr, "hvi: interrupted after the analysis; results so far in {}\n", a.out);
+    return interrupt.exit_code();
+  }
 
   // First-arrival S0, screened (paper, section 4.2), then location.
   dsp::PickOptions pick;
@@ -140,7 +145,9 @@ Runner add_run(CLI::App& app) {
       "--speed", a->speed,
       "location speed in m/s, or 'auto' (default: auto with 5 or more sensors, else the "
       "target's S0 plate speed)");
-  cmd->add_option("--threads", a->threads, "OpenMP threads (0: all)")->capture_default_str();
+  cmd->add_option("--threads", a->threads, "OpenMP threads (0: all)")
+      ->capture_default_str()
+      ->check(thread_count());
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_flag("--no-scalograms", a->no_scalograms, "spectra only in the analysis");
   return [a] {

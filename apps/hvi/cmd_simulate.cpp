@@ -9,6 +9,7 @@
 #include <fmt/core.h>
 
 #include "apps/hvi/commands.hpp"
+#include "apps/hvi/options.hpp"
 #include "sim/scene.hpp"
 #include "sim/simulate.hpp"
 
@@ -36,7 +37,9 @@ Runner add_simulate(CLI::App& app) {
                   "override a scene key by its dotted name, e.g. projectile.velocity_m_s=2500 "
                   "(repeatable)");
   cmd->add_option("--out", args->out, "output directory")->required();
-  cmd->add_option("--threads", args->threads, "OpenMP threads (0: all)")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "OpenMP threads (0: all)")
+      ->capture_default_str()
+      ->check(thread_count());
   cmd->add_flag("--quiet", args->quiet, "no progress line");
 
   return [args] {
@@ -68,7 +71,7 @@ Runner add_simulate(CLI::App& app) {
     if (s.interrupted) {
       fmt::print(stderr, "hvi: interrupted at t = {:.4g} s; partial results written to {}\n",
                  s.end_time_s, args->out);
-      return 130;
+      return interrupt.exit_code();
     }
     return 0;
   };

@@ -49,6 +49,22 @@ std::string file_stem(const std::string& id) {
   return s.empty() ? "trace" : s;
 }
 
+CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& text) {
+        double v = 0.0;
+        const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (ec != std::errc() || p != text.data() + text.size() || !std::isfinite(v))
+          return std::string("expected a finite number, got '") + text.substr(0, 40) + "'";
+        return std::string();
+      },
+      "FINITE");
+}
+
+CLI::Validator thread_count() {
+  return CLI::Range(0, 1024).description("0..1024 (0: all cores)");
+}
+
 void add_pick_flags(CLI::App* cmd, PickFlags& f) {
   cmd->add_option("--method", f.method,
                   "picker: threshold-cfd (hardware-style threshold crossing, timed at half the "
@@ -56,11 +72,13 @@ void add_pick_flags(CLI::App* cmd, PickFlags& f) {
       ->capture_default_str();
   cmd->add_option("--pre-trigger", f.pre_trigger_s,
                   "noise-only lead-in in s (default: the record's stated pre-trigger, else its "
-                  "quiet leading stretch)");
+                  "quiet leading stretch)")
+      ->check(finite_number());
   cmd->add_option("--band", f.band, "zero-phase Butterworth band-pass LO,HI in Hz before picking");
   cmd->add_option("--hit-factor", f.hit_factor,
                   "threshold-cfd/-aic detection level in noise RMS (a hardware hit threshold)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finite_number());
 }
 
 dsp::PickOptions pick_options(const PickFlags& f, dsp::PickOptions o) {

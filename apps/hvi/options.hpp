@@ -20,6 +20,11 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
 // A file-name-safe form of an id.
 std::string file_stem(const std::string& id);
 
+// CLI11 validators: a finite number (rejects nan and inf), and a thread count
+// 0..1024 (0: all cores) so no OpenMP runtime is asked for 100000 threads.
+CLI::Validator finite_number();
+CLI::Validator thread_count();
+
 // The picker flags every command that picks arrivals takes (pick, locate, events).
 struct PickFlags {
   std::string method = "threshold-cfd";

@@ -1,0 +1,99 @@
+// Bad input of the kinds users hit (issue 10): each exits 2 within seconds
+// with one line naming the option or file, and writes nothing.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "tests/e2e/cli_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using hvi::test::Cli;
+using hvi::test::data;
+
+class BadInput : public Cli {
+ protected:
+  void SetUp() override {
+    Cli::SetUp();
+    sensors_ = write("s.csv", "id,y_m,z_m\na,0,0\nb,0.1,0\nc,0,0.1\n");
+    arrivals_ = write("a.csv", "id,arrival_s,quality\na,1e-5,1\nb,2e-5,1\nc,3e-5,1\n");
+  }
+  std::string locate(const std::string& sensors, const std::string& arrivals,
+                     const std::string& extra = "") {
+    return "locate --sensors " + sensors + " --arrivals " + arrivals + " --speed 5000 " + extra +
+           " --out " + (dir_ / "o").string();
+  }
+  std::string sensors_, arrivals_;
+};
+
+TEST_F(BadInput, OptionsOutOfRange) {
+  expect_bad_input(locate(sensors_, arrivals_, "--threads 100000"), "--threads");
+  expect_bad_input(locate(sensors_, arrivals_, "--threads -5"), "--threads");
+  expect_bad_input("analyze " + data("traces/example/traces.csv") + " --origin-time nan --out " +
+                       (dir_ / "an").string(),
+                   "--origin-time");
+  expect_bad_input("pick " + data("traces/example/traces.csv") + " --pre-trigger 1e9 --out " +
+                       (dir_ / "p.csv").string(),
+                   "--pre-trigger");
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
+  EXPECT_FALSE(fs::exists(dir_ / "p.csv"));
+}
+
+TEST_F(BadInput, WorkBeyondItsBoundIsRefusedWithTheEstimate) {
+  const std::string out = (dir_ / "d.csv").string();
+  expect_bad_input("dispersion --material al2024 --thickness 0.002 --fmax 1e12 --out " + out,
+                   "--force");
+  expect_bad_input("dispersion --material al2024 --thickness 0.002 --points 10000000 --out " + out,
+                   "about 190 s");
+  expect_bad_input("dispersion --material al2024 --thickness 2 --out " + out, "0.1 m");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(BadInput, ImpossibleGeometryAndTimes) {
+  // Millimetres in a metre column would locate 329 m away.
+  const std::string mm = write("mm.csv", "id,y_m,z_m\na,0,0\nb,100,0\nc,0,100\n");
+  expect_bad_input(locate(mm, arrivals_), "millimetres");
+  const std::string huge = write("huge.csv", "id,y_m,z_m\na,1e300,0\nb,0,1e300\nc,1e300,1e300\n");
+  expect_bad_input(locate(huge, arrivals_), "span");
+  const std::string late =
+      write("late.csv", "id,arrival_s,quality\na,1e300,1\nb,2e-5,1\nc,3e-5,1\n");
+  expect_bad_input(locate(sensors_, late), "1e8 s");
+  const std::string spread =
+      write("spread.csv", "id,arrival_s,quality\na,1e-5,1\nb,2,1\nc,3e-5,1\n");
+  expect_bad_input(locate(sensors_, spread), "not one event");
+}
+
+TEST_F(BadInput, MessagesStayOneShortLine) {
+  std::string line = "id,y_m,z_m\na,0,0\nb,";
+  line += std::string(200000, 'x');
+  line += ",0\n";
+  const std::string big = write("big.csv", line);
+  const auto r = hvi::test::run(locate(big, arrivals_));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_LT(r.err.size(), 1200u) << r.err.substr(0, 200);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+}
+
+}  // namespace
+
+namespace {
+
+// SIGTERM stops a simulation cleanly: exit 143 (128 + 15), what was computed is
+// written whole, no temporary file is left.
+TEST_F(BadInput, SigtermStopsARunWith143AndNoTemporaries) {
+  const fs::path out = dir_ / "sim";
+  const std::string cmd = "timeout --preserve-status -s TERM 3 " + std::string(HVI_EXE) +
+                          " simulate " + data("scenes/default.toml") + " --out " + out.string() +
+                          " >/dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 143);
+  ASSERT_TRUE(fs::exists(out / "summary.json"));
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+}  // namespace
