@@ -24,6 +24,12 @@ endif()
 include(cmake/HviOptions.cmake)
 include(cmake/HviDependencies.cmake)
 
+option(HVI_FUZZ "Build only the libFuzzer targets of fuzz/ (needs clang; scripts/fuzz.sh)" OFF)
+if(HVI_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 add_subdirectory(core)
 add_subdirectory(dsp)
 add_subdirectory(locate)

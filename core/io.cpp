@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <set>
 #include <unordered_set>
@@ -209,6 +210,63 @@ std::vector<double> read_vector(H5::H5File& h5, const std::string& name, const s
   return v;
 }
 
+// Variable-length strings live in global heap collections. HDF5 1.10 loops for
+// ever on a collection whose object list is corrupt (an object of size 0 before
+// the end), so the collections a contiguous string dataset points at are walked
+// here first, by the file format's layout: element = length (4) + collection
+// address (8) + object index (4); collection = "GCOL", version, 3 reserved,
+// size (8), then objects of index (2), references (2), reserved (4), size (8)
+// and data padded to 8 bytes, object 0 being the free space that ends it.
+void check_string_heaps(const H5::DataSet& ds, hsize_t count, const std::string& file) {
+  const haddr_t at = H5Dget_offset(ds.getId());
+  if (at == HADDR_UNDEF || count == 0) return;  // chunked or empty: nothing contiguous to walk
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<std::uint64_t>(in.tellg());
+  auto read = [&](std::uint64_t where, std::size_t n) {
+    std::string b(n, '\0');
+    if (where > size || n > size - where) return std::string();
+    in.seekg(static_cast<std::streamoff>(where));
+    in.read(b.data(), static_cast<std::streamsize>(n));
+    return in ? b : std::string();
+  };
+  auto u64 = [](const std::string& b, std::size_t o) {
+    std::uint64_t v = 0;
+    for (int k = 7; k >= 0; --k) v = v << 8 | static_cast<unsigned char>(b[o + k]);
+    return v;
+  };
+  const std::string elements = read(at, 16 * count);
+  if (elements.empty()) throw InputError(file, "/ids: its data lies outside the file");
+  std::set<std::uint64_t> checked;
+  for (hsize_t i = 0; i < count; ++i) {
+    const std::uint64_t heap = u64(elements, 16 * i + 4);
+    if (!checked.insert(heap).second) continue;
+    const std::string head = read(heap, 16);
+    if (head.size() != 16 || head.compare(0, 4, "GCOL") != 0)
+      throw InputError(file, "/ids: a string points outside its heap (corrupt file)");
+    const std::uint64_t length = u64(head, 8);
+    if (length < 16 || length > size - heap)
+      throw InputError(file, "/ids: a string heap runs past the end of the file");
+    const std::string body = read(heap, length);
+    std::uint64_t o = 16;
+    for (;;) {
+      if (o + 16 > length) break;  // no room for another object header: the end
+      const unsigned index = static_cast<unsigned char>(body[o]) |
+                             static_cast<unsigned>(static_cast<unsigned char>(body[o + 1])) << 8;
+      const std::uint64_t object = u64(body, o + 8);
+      if (index == 0) {  // free space: the rest of the collection, its header included
+        if (object != length - o) throw InputError(file, "/ids: a corrupt string heap");
+        break;
+      }
+      if (object > length) throw InputError(file, "/ids: a corrupt string heap");
+      const std::uint64_t next = o + 16 + (object + 7) / 8 * 8;
+      if (object == 0 || next <= o || next > length)
+        throw InputError(file, "/ids: a corrupt string heap");
+      o = next;
+    }
+  }
+}
+
 // /ids as written by hvi (variable-length ASCII), by h5py (variable-length
 // UTF-8) or as fixed-length strings.
 std::vector<std::string> read_ids(H5::H5File& h5, const std::string& file) {
@@ -220,16 +278,25 @@ std::vector<std::string> read_ids(H5::H5File& h5, const std::string& file) {
   if (ds.getTypeClass() != H5T_STRING) throw InputError(file, "/ids: expected strings");
   if (m > 100000) throw InputError(file, "/ids: more than 100000 traces");
   H5::StrType stored = ds.getStrType();
+  // Every element is stored (fixed strings inline, variable ones as heap ids):
+  // a corrupt count would otherwise send HDF5 through its heap m times.
+  if (m > 0 && ds.getStorageSize() < m * std::max<std::size_t>(stored.getSize(), 1))
+    throw InputError(file, "/ids: declares " + std::to_string(m) + " ids but stores " +
+                               std::to_string(ds.getStorageSize()) + " bytes");
   std::vector<std::string> ids;
   if (stored.isVariableStr()) {
+    check_string_heaps(ds, m, file);
     H5::StrType mem(H5::PredType::C_S1, H5T_VARIABLE);
     mem.setCset(stored.getCset());
-    std::vector<char*> raw(m, nullptr);
-    if (m) ds.read(raw.data(), mem);
-    for (char* s : raw) {
-      ids.emplace_back(s ? s : "");
-      std::free(s);
-    }
+    // HDF5 mallocs each string, also when the read fails half way: free them all.
+    struct Strings {
+      std::vector<char*> p;
+      ~Strings() {
+        for (char* s : p) std::free(s);
+      }
+    } raw{std::vector<char*>(m, nullptr)};
+    if (m) ds.read(raw.p.data(), mem);
+    for (char* s : raw.p) ids.emplace_back(s ? s : "");
   } else {
     const std::size_t len = stored.getSize();
     if (len == 0 || len > 4096) throw InputError(file, "/ids: bad string length");

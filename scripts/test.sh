@@ -3,7 +3,8 @@
 # default tests, then an ASan+UBSan build of the libraries and their tests (no
 # command, end-to-end tests, benchmarks or heavy studies: -DHVI_APPS=OFF
 # -DHVI_BENCH=OFF -DHVI_HEAVY_TESTS=OFF), which keeps CI within its budget on a
-# slow 2-core machine; the end-to-end tests run in the release tree. Heavy studies
+# slow 2-core machine; the end-to-end tests run in the release tree. Last, every
+# reader is fuzzed with libFuzzer for ${HVI_FUZZ_SECONDS:-10} s (scripts/fuzz.sh). Heavy studies
 # (ctest label "heavy") are left out; run them with: ctest --test-dir build/release -L heavy
 # Each phase prints its wall time; compiles go through ccache.
 set -euo pipefail
@@ -25,4 +26,8 @@ if [ "${HVI_SKIP_SANITIZE:-0}" != 1 ]; then
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build/sanitize -LE "heavy|nosanitize" --output-on-failure -j2 --timeout 1200
   phase "sanitizer tests"
+fi
+if [ "${HVI_SKIP_FUZZ:-0}" != 1 ]; then
+  HVI_FUZZ_SECONDS=${HVI_FUZZ_SECONDS:-10} bash scripts/fuzz.sh
+  phase "fuzzing"
 fi

@@ -1,0 +1,6 @@
+#include "core/io.hpp"
+#include "fuzz/fuzz_support.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  return hvi::fuzz::run(data, size, ".csv", [](const auto& p) { hvi::io::read_traces_csv(p); });
+}
