@@ -23,7 +23,12 @@ if [ "${HVI_SKIP_SANITIZE:-0}" != 1 ]; then
     -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >/dev/null
   cmake --build build/sanitize -j"$(nproc --all)"
   phase "sanitizer build"
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  # As in scripts/fuzz.sh: malloc may return NULL (HDF5 checks it, as in a release build,
+  # for the corrupt sizes of tests/fuzz-regressions) and libhdf5's own leak on a failed
+  # string read is suppressed.
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1 \
+    LSAN_OPTIONS=suppressions=$PWD/fuzz/lsan.supp \
+    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build/sanitize -LE "heavy|nosanitize" --output-on-failure -j2 --timeout 1200
   phase "sanitizer tests"
 fi

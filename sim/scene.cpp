@@ -649,6 +649,14 @@ void resolve_and_validate(Scene& s, Context& ctx, const Pending& pending) {
   check(tm.cfl > 0.0 && tm.cfl <= 1.0, ctx, "time.cfl",
         fmt::format("expected (0, 1], got {:g}", tm.cfl));
   check(tm.gauge_rate_hz > 0.0, ctx, "time.gauge_rate_hz", "expected a rate > 0 Hz");
+  // A gauge samples the solver's state: above 1 GHz (or beyond 1e7 samples) it
+  // records no more than the time steps do, only more memory.
+  check(
+      tm.gauge_rate_hz <= 1e9, ctx, "time.gauge_rate_hz",
+      fmt::format("at most 1e9 Hz (a simulation steps every few ns), got {:g}", tm.gauge_rate_hz));
+  check(tm.gauge_rate_hz * tm.end_s <= 1e7, ctx, "time.gauge_rate_hz",
+        fmt::format("{:g} Hz over {:g} s is {:.3g} samples a gauge; at most 1e7", tm.gauge_rate_hz,
+                    tm.end_s, tm.gauge_rate_hz * tm.end_s));
   check(tm.snapshot_interval_s >= 0.0, ctx, "time.snapshot_interval_s", "expected >= 0 s");
 
   // Force pulse.
@@ -668,6 +676,11 @@ void resolve_and_validate(Scene& s, Context& ctx, const Pending& pending) {
     check(ids.insert(g.id).second, ctx, key, "duplicate gauge id '" + g.id + "'");
     check(std::abs(g.y_m) <= 0.5 * t.size_y_m && std::abs(g.z_m) <= 0.5 * t.size_z_m, ctx, key,
           fmt::format("sensor '{}' at ({:g}, {:g}) m is off the plate", g.id, g.y_m, g.z_m));
+    for (const auto& o : s.sensors) {
+      if (&o == &g) break;
+      check(std::hypot(o.y_m - g.y_m, o.z_m - g.z_m) > 1e-9, ctx, key,
+            fmt::format("sensor '{}' coincides with sensor '{}'", g.id, o.id));
+    }
   }
   for (const auto& g : s.probes) {
     const std::string key = "probes." + g.id;

@@ -107,6 +107,8 @@ Runner add_dispersion(CLI::App& app) {
                                    "modes and would run for minutes; at most {:g} MHz mm "
                                    "without --force",
                                    args->f_max_hz * plate.thickness_m * 1e-3, kMaxFd_hz_m * 1e-3));
+    if (cl->count() > 0 && !(args->cl_m_s <= 1e5 && args->ct_m_s <= 1e5))
+      throw InputError("--cl/--ct", "bulk speeds of a solid are below 1e5 m/s (diamond: 18000)");
     if (cl->count() > 0) {
       try {
         dsp::validate_plate(plate);

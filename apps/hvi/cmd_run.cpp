@@ -40,6 +40,11 @@ struct RunArgs {
 
 int run_pipeline(const RunArgs& a) {
   const sim::Scene scene = sim::load_scene(a.scene, a.overrides);
+  // What would only fail after the simulation fails now.
+  if (scene.sensors.size() < 3)
+    throw InputError(a.scene, fmt::format("{} sensor(s): `hvi run` locates the impact and needs at "
+                                          "least 3 (`hvi simulate` runs without)",
+                                          scene.sensors.size()));
   const std::filesystem::path out = a.out;
   io::ensure_directory(out);
 
@@ -151,8 +156,12 @@ Runner add_run(CLI::App& app) {
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_flag("--no-scalograms", a->no_scalograms, "spectra only in the analysis");
   return [a] {
-    if (!a->speed.empty() && a->speed != "auto" && !(parse_number(a->speed, "--speed") > 0.0))
-      throw InputError("--speed", "expected a positive speed in m/s or 'auto'");
+    if (!a->speed.empty() && a->speed != "auto") {
+      const double v = parse_number(a->speed, "--speed");
+      if (!(v >= 10.0 && v <= 1e5))
+        throw InputError("--speed",
+                         "expected a plate speed in m/s between 10 and 100000, or 'auto'");
+    }
     if (a->out.empty())
       a->out = (std::filesystem::path("out") / std::filesystem::path(a->scene).stem()).string();
     return run_pipeline(*a);

@@ -97,3 +97,23 @@ TEST_F(BadInput, SigtermStopsARunWith143AndNoTemporaries) {
 }
 
 }  // namespace
+
+namespace {
+
+// Errors that used to surface only after a whole simulation, or never.
+TEST_F(BadInput, SceneAndRunErrorsComeBeforeTheSimulation) {
+  const std::string out = " --out " + (dir_ / "r").string();
+  const std::string scene = data("scenes/default.toml");
+  expect_bad_input("run " + scene + " --speed 1" + out, "--speed");
+  expect_bad_input("simulate " + scene + " --set time.gauge_rate_hz=1e30" + out,
+                   "time.gauge_rate_hz");
+  expect_bad_input("simulate " + scene + " --set sensors.P2.y_m=0 --set sensors.P2.z_m=0.15" + out,
+                   "coincides");
+  expect_bad_input("run " + data("scenes/flyer-plate.toml") + out, "at least 3");
+  expect_bad_input(
+      "dispersion --cl 1e308 --ct 3000 --thickness 0.002 --out " + (dir_ / "d.csv").string(),
+      "--cl/--ct");
+  EXPECT_FALSE(fs::exists(dir_ / "r" / "summary.json"));
+}
+
+}  // namespace
