@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <vector>
 
 #include "apps/hvi/options.hpp"
@@ -71,11 +72,14 @@ nlohmann::json write_analysis(const TraceSet& traces, const AnalysisRequest& req
     report["thickness_m"] = request.thickness_m;
   }
   nlohmann::json list = nlohmann::json::array();
+  std::set<std::string> stems;
   for (const auto& g : analysis.gauges) {
     nlohmann::json j = channel_json(g.raw);
     j["id"] = g.id;
     j["channels"] = g.channels;
-    const std::string stem = file_stem(g.id);
+    // Ids that map to one file name ("a b", "a_b", "a/b") get numbered stems.
+    std::string stem = file_stem(g.id);
+    for (int k = 2; !stems.insert(stem).second; ++k) stem = file_stem(g.id) + "-" + std::to_string(k);
     std::optional<double> r = request.distance_all_m;
     if (auto it = request.distance_m.find(g.id); it != request.distance_m.end()) r = it->second;
     if (r) j["source_distance_m"] = *r;

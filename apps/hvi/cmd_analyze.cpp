@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -37,10 +38,20 @@ struct AnalyzeArgs {
   std::string method = "threshold-cfd";
   std::string out;
   bool no_scalograms = false;
+  bool force = false;
 };
+
+// Two or three figures a gauge at ~0.1-0.3 s each: 128 gauges take about a minute.
+constexpr std::size_t kMaxGauges = 128;
 
 int run_analyze(const AnalyzeArgs& a) {
   const TraceSet traces = load_traces(a.traces, a.trai);
+  std::set<std::string> gauges;
+  for (const auto& t : traces.traces) gauges.insert(io::gauge_id(t.id));
+  if (gauges.size() > kMaxGauges && !a.force)
+    throw InputError(a.traces, fmt::format("{} gauges would draw about {} figures (minutes); at "
+                                           "most {} without --force",
+                                           gauges.size(), 3 * gauges.size(), kMaxGauges));
   AnalysisRequest request;
   request.source_label = a.traces;
   if (!a.material.empty()) request.material = a.material;
@@ -94,6 +105,7 @@ Runner add_analyze(CLI::App& app) {
   cmd->add_option("--method", args->method,
                   "arrival picker: threshold-cfd, threshold-aic, aic, sta-lta, threshold, hinkley");
   cmd->add_flag("--no-scalograms", args->no_scalograms, "spectra only");
+  cmd->add_flag("--force", args->force, "analyse more than 128 gauges");
   cmd->add_option("--out", args->out, "output directory")->required();
   return [args] { return run_analyze(*args); };
 }

@@ -117,3 +117,31 @@ TEST_F(BadInput, SceneAndRunErrorsComeBeforeTheSimulation) {
 }
 
 }  // namespace
+
+namespace {
+
+// Ids that share a file name get their own figures; a thousand columns are
+// refused with the estimate unless --force.
+TEST_F(BadInput, AnalyzeKeepsFiguresApartAndBoundsItsWork) {
+  std::string text = "time_s,a b,a_b,a/b\n";
+  for (int k = 0; k < 64; ++k)
+    text += std::to_string(k * 1e-6) + ",0," + std::to_string(k == 30 ? 1.0 : 0.0) + ",0\n";
+  const std::string csv = write("ids.csv", text);
+  const fs::path an = dir_ / "an";
+  ASSERT_EQ(hvi::test::run("analyze " + csv + " --no-scalograms --out " + an.string()).code, 0);
+  EXPECT_TRUE(fs::exists(an / "a_b_spectrum.png"));
+  EXPECT_TRUE(fs::exists(an / "a_b-2_spectrum.png"));
+  EXPECT_TRUE(fs::exists(an / "a_b-3_spectrum.png"));
+  std::string wide = "time_s";
+  for (int c = 0; c < 200; ++c) wide += ",c" + std::to_string(c);
+  wide += "\n";
+  for (int k = 0; k < 8; ++k) {
+    wide += std::to_string(k * 1e-6);
+    for (int c = 0; c < 200; ++c) wide += ",0";
+    wide += "\n";
+  }
+  expect_bad_input("analyze " + write("wide.csv", wide) + " --out " + (dir_ / "w").string(),
+                   "--force");
+}
+
+}  // namespace
