@@ -1,8 +1,14 @@
 #include "core/atomic_file.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
+#include <array>
+#include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
+#include <mutex>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -13,9 +19,91 @@ namespace hvi::io {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// SIGINT, SIGTERM and SIGHUP that arrive while a file is being written are
+// held until it is renamed (or removed), then acted on as they would have been:
+// a stop never leaves a temporary behind. Process-wide, as signal dispositions
+// are; counted, since several threads may write at once.
+class DeferredSignals {
+ public:
+  DeferredSignals() {
+    std::lock_guard lock(mutex());
+    if (active()++ > 0) return;
+    pending().store(0);
+    struct sigaction hold {};
+    hold.sa_handler = [](int sig) { pending().store(sig); };
+    sigemptyset(&hold.sa_mask);
+    for (std::size_t i = 0; i < kSignals.size(); ++i) ::sigaction(kSignals[i], &hold, &saved()[i]);
+  }
+  ~DeferredSignals() {
+    std::lock_guard lock(mutex());
+    if (--active() > 0) return;
+    for (std::size_t i = 0; i < kSignals.size(); ++i)
+      ::sigaction(kSignals[i], &saved()[i], nullptr);
+    const int sig = pending().exchange(0);
+    if (sig == 0) return;
+    for (std::size_t i = 0; i < kSignals.size(); ++i) {
+      if (kSignals[i] != sig) continue;
+      const auto handler = saved()[i].sa_handler;
+      if (handler == SIG_DFL)
+        ::raise(sig);  // dies now, by the signal, as it would have
+      else if (handler != SIG_IGN)
+        handler(sig);
+    }
+  }
+  DeferredSignals(const DeferredSignals&) = delete;
+  DeferredSignals& operator=(const DeferredSignals&) = delete;
+
+ private:
+  static constexpr std::array<int, 3> kSignals{SIGINT, SIGTERM, SIGHUP};
+  // Function-local statics: the one state a signal handler may reach.
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static int& active() {
+    static int n = 0;
+    return n;
+  }
+  static std::atomic<int>& pending() {
+    static std::atomic<int> sig{0};
+    return sig;
+  }
+  static std::array<struct sigaction, 3>& saved() {
+    static std::array<struct sigaction, 3> s{};
+    return s;
+  }
+};
+
+// A process killed outright (SIGKILL, power loss) leaves "<name>.tmp-<pid>";
+// the next write of <name> removes those whose process is gone.
+void remove_stale_temporaries(const fs::path& path) {
+  std::error_code ec;
+  const std::string prefix = path.filename().string() + ".tmp-";
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.empty() || digits.size() > 9 ||
+        digits.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    if (pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH) fs::remove(it->path(), ec);
+  }
+}
+
+}  // namespace
+
 void write_atomically(const fs::path& path, const std::function<void(const fs::path&)>& write) {
   fs::path tmp = path;
   tmp += ".tmp-" + std::to_string(::getpid());
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    throw InputError(path.string(), "is a directory (expected the name of a file to write)");
+  remove_stale_temporaries(path);
+  const DeferredSignals hold;
   try {
     write(tmp);
     fs::rename(tmp, path);
@@ -32,7 +120,8 @@ void write_text(const fs::path& path, std::string_view text) {
     if (!out) throw InputError(path.string(), "cannot open for writing");
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
     out.close();
-    if (!out) throw InputError(path.string(), "write failed");
+    // A full disk is bad luck, not bad input: exit 1 (std::runtime_error).
+    if (!out) throw WriteError(path.string() + ": cannot write: " + std::strerror(errno));
   });
 }
 

@@ -31,6 +31,13 @@ class InputError : public std::runtime_error {
       : InputError(file + ":" + std::to_string(line), what) {}
 };
 
+// A write that failed for a reason outside the user's input (a full disk, a
+// file-size limit): one line, exit 1, no file under its final name.
+class WriteError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // A computation that cannot go on (e.g. a simulation that went unstable): the
 // message names what, where and when.
 class NumericalError : public std::runtime_error {

@@ -5,7 +5,17 @@
 // them, which makes outputs byte-reproducible (diffable, cacheable).
 #include <H5Cpp.h>
 
+#include <filesystem>
+#include <functional>
+
 namespace hvi::io {
+
+// Writes an HDF5 file atomically (core/atomic_file.hpp): fill(file), then an
+// explicit flush and close, so that a failed write (a full disk, a file-size
+// limit) is a std::runtime_error naming the file here, not a message lost in a
+// destructor; the temporary is removed and nothing appears under `path`.
+void write_h5_atomically(const std::filesystem::path& path,
+                         const std::function<void(H5::H5File&)>& fill);
 
 inline H5::DSetCreatPropList untimed_dataset() {
   H5::DSetCreatPropList p;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <map>
 #include <set>
 #include <unordered_set>
 
@@ -14,6 +15,7 @@
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/h5.hpp"
+#include "core/isolate.hpp"
 
 namespace hvi::io {
 
@@ -178,6 +180,22 @@ void write_traces_csv(const fs::path& path, const TraceSet& set) {
 
 namespace {
 
+// One finite number stored as an attribute (a corrupt type size would have
+// HDF5 allocate for it whatever the file says).
+double read_number_attribute(const H5::H5Object& obj, const std::string& name,
+                             const std::string& file, const std::string& where) {
+  H5::Attribute a = obj.openAttribute(name);
+  const H5T_class_t type = a.getTypeClass();
+  const std::size_t element = a.getDataType().getSize();
+  if ((type != H5T_FLOAT && type != H5T_INTEGER) || element == 0 || element > 16 ||
+      a.getSpace().getSimpleExtentNpoints() != 1)
+    throw InputError(file, where + ": attribute " + name + " is not one number");
+  double v = 0.0;
+  a.read(H5::PredType::NATIVE_DOUBLE, &v);
+  if (!std::isfinite(v)) throw InputError(file, where + ": attribute " + name + " is not finite");
+  return v;
+}
+
 // Refuse to allocate what no sensible trace file holds (8 bytes a sample).
 constexpr hsize_t kMaxSamples = hsize_t{1} << 28;
 
@@ -195,6 +213,12 @@ std::vector<double> read_vector(H5::H5File& h5, const std::string& name, const s
     throw InputError(file, name + ": expected " + std::to_string(columns) + " columns");
   if (ds.getTypeClass() != H5T_FLOAT && ds.getTypeClass() != H5T_INTEGER)
     throw InputError(file, name + ": expected numbers");
+  // HDF5 sizes its conversion buffer by the stored element: a corrupt size
+  // would have it allocate gigabytes for one number.
+  const std::size_t element = ds.getDataType().getSize();
+  if (element == 0 || element > 16)
+    throw InputError(
+        file, name + ": numbers of " + std::to_string(element) + " bytes (expected 1 to 16)");
   const hsize_t n = dims[0] * (rank == 2 ? dims[1] : 1);
   if (n > kMaxSamples)
     throw InputError(file, name + ": declares " + std::to_string(n) +
@@ -210,13 +234,16 @@ std::vector<double> read_vector(H5::H5File& h5, const std::string& name, const s
   return v;
 }
 
-// Variable-length strings live in global heap collections. HDF5 1.10 loops for
-// ever on a collection whose object list is corrupt (an object of size 0 before
-// the end), so the collections a contiguous string dataset points at are walked
-// here first, by the file format's layout: element = length (4) + collection
-// address (8) + object index (4); collection = "GCOL", version, 3 reserved,
-// size (8), then objects of index (2), references (2), reserved (4), size (8)
-// and data padded to 8 bytes, object 0 being the free space that ends it.
+// Variable-length strings live in global heap collections, and HDF5 1.10 trusts
+// them: it loops for ever on a corrupt object list (an object of size 0 before
+// the end), dereferences an object index the collection does not hold, and
+// allocates whatever length a string element claims. So the collections a
+// contiguous string dataset points at are walked here first, by the file
+// format's layout: element = length (4) + collection address (8) + object index
+// (4); collection = "GCOL", version, 3 reserved, size (8), then objects of index
+// (2), references (2), reserved (4), size (8) and data padded to 8 bytes, object
+// 0 being the free space that ends it. Every element must name an object its
+// collection holds, no shorter than the element says.
 void check_string_heaps(const H5::DataSet& ds, hsize_t count, const std::string& file) {
   const haddr_t at = H5Dget_offset(ds.getId());
   if (at == HADDR_UNDEF || count == 0) return;  // chunked or empty: nothing contiguous to walk
@@ -230,40 +257,49 @@ void check_string_heaps(const H5::DataSet& ds, hsize_t count, const std::string&
     in.read(b.data(), static_cast<std::streamsize>(n));
     return in ? b : std::string();
   };
-  auto u64 = [](const std::string& b, std::size_t o) {
+  auto uint = [](const std::string& b, std::size_t o, int bytes) {
     std::uint64_t v = 0;
-    for (int k = 7; k >= 0; --k) v = v << 8 | static_cast<unsigned char>(b[o + k]);
+    for (int k = bytes - 1; k >= 0; --k) v = v << 8 | static_cast<unsigned char>(b[o + k]);
     return v;
   };
+  const std::string corrupt = "/ids: a corrupt string heap";
   const std::string elements = read(at, 16 * count);
   if (elements.empty()) throw InputError(file, "/ids: its data lies outside the file");
-  std::set<std::uint64_t> checked;
+  std::map<std::uint64_t, std::map<std::uint64_t, std::uint64_t>> objects;  // heap -> index -> size
   for (hsize_t i = 0; i < count; ++i) {
-    const std::uint64_t heap = u64(elements, 16 * i + 4);
-    if (!checked.insert(heap).second) continue;
-    const std::string head = read(heap, 16);
-    if (head.size() != 16 || head.compare(0, 4, "GCOL") != 0)
-      throw InputError(file, "/ids: a string points outside its heap (corrupt file)");
-    const std::uint64_t length = u64(head, 8);
-    if (length < 16 || length > size - heap)
-      throw InputError(file, "/ids: a string heap runs past the end of the file");
-    const std::string body = read(heap, length);
-    std::uint64_t o = 16;
-    for (;;) {
-      if (o + 16 > length) break;  // no room for another object header: the end
-      const unsigned index = static_cast<unsigned char>(body[o]) |
-                             static_cast<unsigned>(static_cast<unsigned char>(body[o + 1])) << 8;
-      const std::uint64_t object = u64(body, o + 8);
-      if (index == 0) {  // free space: the rest of the collection, its header included
-        if (object != length - o) throw InputError(file, "/ids: a corrupt string heap");
-        break;
+    const std::uint64_t length = uint(elements, 16 * i, 4);
+    const std::uint64_t heap = uint(elements, 16 * i + 4, 8);
+    const std::uint64_t index = uint(elements, 16 * i + 12, 4);
+    if (heap == 0 && index == 0 && length == 0) continue;  // HDF5's null string
+    auto [found, fresh] = objects.try_emplace(heap);
+    if (fresh) {
+      const std::string head = read(heap, 16);
+      if (head.size() != 16 || head.compare(0, 4, "GCOL") != 0)
+        throw InputError(file, "/ids: a string points outside its heap (corrupt file)");
+      const std::uint64_t heap_size = uint(head, 8, 8);
+      if (heap_size < 16 || heap_size > size - heap)
+        throw InputError(file, "/ids: a string heap runs past the end of the file");
+      const std::string body = read(heap, heap_size);
+      std::uint64_t o = 16;
+      while (o + 16 <= heap_size) {  // else no room for another object header: the end
+        const std::uint64_t object_index = uint(body, o, 2);
+        const std::uint64_t object_size = uint(body, o + 8, 8);
+        if (object_index == 0) {  // free space: the rest of the collection, its header included
+          if (object_size != heap_size - o) throw InputError(file, corrupt);
+          break;
+        }
+        if (object_size > heap_size) throw InputError(file, corrupt);
+        const std::uint64_t next = o + 16 + (object_size + 7) / 8 * 8;
+        if (object_size == 0 || next <= o || next > heap_size ||
+            !found->second.emplace(object_index, object_size).second)
+          throw InputError(file, corrupt);
+        o = next;
       }
-      if (object > length) throw InputError(file, "/ids: a corrupt string heap");
-      const std::uint64_t next = o + 16 + (object + 7) / 8 * 8;
-      if (object == 0 || next <= o || next > length)
-        throw InputError(file, "/ids: a corrupt string heap");
-      o = next;
     }
+    const auto object = found->second.find(index);
+    if (object == found->second.end() || length > object->second)
+      throw InputError(
+          file, "/ids[" + std::to_string(i) + "]: the string is not in its heap (corrupt file)");
   }
 }
 
@@ -346,7 +382,7 @@ TraceSet read_gauges_layout(H5::H5File& h5, const std::string& file) {
 //   /traces/<id>   float64 [N]   one dataset per trace (attribute trigger_s when stated)
 //   attributes on /: t0_s, dt_s (float64)
 // The simulator's gauges.h5 (no /ids, a /sensors group) is read too.
-TraceSet read_traces_h5(const fs::path& path) {
+TraceSet read_traces_h5_in_process(const fs::path& path) {
   const std::string file = path.string();
   if (!fs::exists(path)) throw InputError(file, "cannot open file");
   H5::Exception::dontPrint();
@@ -374,12 +410,8 @@ TraceSet read_traces_h5(const fs::path& path) {
           throw InputError(
               file, name + ": expected " + std::to_string(time.size()) + " samples like /time_s");
         H5::DataSet ds = h5.openDataSet(name);
-        if (ds.attrExists("trigger_s")) {
-          double v = 0.0;
-          ds.openAttribute("trigger_s").read(H5::PredType::NATIVE_DOUBLE, &v);
-          if (!std::isfinite(v)) throw InputError(file, name + ": trigger_s is not finite");
-          t.trigger_s = v;
-        }
+        if (ds.attrExists("trigger_s"))
+          t.trigger_s = read_number_attribute(ds, "trigger_s", file, name);
         set.traces.push_back(std::move(t));
       }
       for (std::size_t k = 0; k < time.size(); ++k)
@@ -401,9 +433,7 @@ TraceSet read_traces_h5(const fs::path& path) {
 }
 
 void write_traces_h5(const fs::path& path, const TraceSet& set) {
-  write_atomically(path, [&](const fs::path& tmp) {
-    H5::Exception::dontPrint();
-    H5::H5File h5(tmp.string(), H5F_ACC_TRUNC);
+  write_h5_atomically(path, [&](H5::H5File& h5) {
     const hsize_t n = set.samples();
     auto write_vector = [&](H5::H5Location& where, const std::string& name, const double* data) {
       H5::DataSpace space(1, &n);
@@ -482,6 +512,120 @@ void write_arrivals(const fs::path& path, const std::vector<Arrival>& arrivals) 
     text += fmt::format("{},{},{:.4f}\n", a.id, a.arrival_s ? format_double(*a.arrival_s) : "",
                         a.quality);
   write_text(path, text);
+}
+
+// The processor time a sound HDF5 file of this size can take to parse (30 s,
+// plus 1 s per 10 MB for inflating compressed datasets): more is a loop.
+namespace {
+double parse_budget_s(const fs::path& path) {
+  std::error_code ec;
+  const auto bytes = fs::file_size(path, ec);
+  return 30.0 + (ec ? 0.0 : static_cast<double>(bytes) / 10e6);
+}
+}  // namespace
+
+// HDF5 parses in a child process (core/isolate.hpp): a file that crashes the
+// library is then a one-line error like any other bad input.
+TraceSet read_traces_h5(const fs::path& path) {
+  const std::string file = path.string();
+  std::string bytes = run_isolated(file,
+                                   [&] {
+                                     const TraceSet set = read_traces_h5_in_process(path);
+                                     ByteWriter out;
+                                     out.f64(set.t0_s);
+                                     out.f64(set.dt_s);
+                                     out.u64(set.traces.size());
+                                     for (const auto& t : set.traces) {
+                                       out.text(t.id);
+                                       out.u64(t.trigger_s.has_value());
+                                       out.f64(t.trigger_s.value_or(0.0));
+                                       out.u64(t.samples.size());
+                                       out.f64s(t.samples.data(), t.samples.size());
+                                     }
+                                     return std::move(out.bytes());
+                                   },
+                                   {.cpu_seconds = parse_budget_s(path)});
+  ByteReader in(std::move(bytes), file);
+  TraceSet set;
+  set.t0_s = in.f64();
+  set.dt_s = in.f64();
+  const auto count = in.u64();
+  if (count > in.room(32)) throw std::runtime_error(file + ": inconsistent answer from the parser");
+  set.traces.resize(count);
+  for (auto& t : set.traces) {
+    t.id = in.text();
+    const bool triggered = in.u64() != 0;
+    const double trigger = in.f64();
+    if (triggered) t.trigger_s = trigger;
+    const auto n = in.u64();
+    if (n > in.room(sizeof(double)))
+      throw std::runtime_error(file + ": inconsistent answer from the parser");
+    t.samples.resize(n);
+    in.f64s(t.samples.data(), n);
+  }
+  return set;
+}
+
+// The gauges of a simulation (sim/output/gauges_h5.hpp): /sensors/<id> with
+// attributes y_m, z_m.
+std::vector<Sensor> read_gauge_sensors_h5_in_process(const fs::path& path) {
+  const std::string file = path.string();
+  if (!fs::exists(path)) throw InputError(file, "cannot open file");
+  H5::Exception::dontPrint();
+  std::vector<Sensor> sensors;
+  try {
+    if (!H5::H5File::isHdf5(file)) throw InputError(file, "not an HDF5 file");
+    H5::H5File h5(file, H5F_ACC_RDONLY);
+    if (!h5.nameExists("/sensors")) throw InputError(file, "no /sensors group (not a gauges.h5)");
+    H5::Group group = h5.openGroup("/sensors");
+    const hsize_t count = group.getNumObjs();
+    if (count > 100000) throw InputError(file, "/sensors: more than 100000 gauges");
+    for (hsize_t i = 0; i < count; ++i) {
+      const std::string id = group.getObjnameByIdx(i);
+      const std::string where = "/sensors/" + id;
+      check_id(id, file + ": " + where);
+      if (group.childObjType(id) != H5O_TYPE_GROUP)
+        throw InputError(file, where + ": expected a group");
+      H5::Group g = group.openGroup(id);
+      Sensor s{id, read_number_attribute(g, "y_m", file, where),
+               read_number_attribute(g, "z_m", file, where)};
+      for (const auto& other : sensors)
+        if (std::hypot(other.y_m - s.y_m, other.z_m - s.z_m) < 1e-9)
+          throw InputError(file, where + ": coincides with sensor '" + other.id + "'");
+      sensors.push_back(std::move(s));
+    }
+  } catch (const H5::Exception& e) {
+    throw InputError(file, "cannot read gauge positions (" + e.getDetailMsg() + ")");
+  }
+  if (sensors.empty()) throw InputError(file, "no sensors in /sensors");
+  return sensors;
+}
+
+std::vector<Sensor> read_gauge_sensors_h5(const fs::path& path) {
+  const std::string file = path.string();
+  std::string bytes = run_isolated(file,
+                                   [&] {
+                                     ByteWriter out;
+                                     const auto sensors = read_gauge_sensors_h5_in_process(path);
+                                     out.u64(sensors.size());
+                                     for (const auto& s : sensors) {
+                                       out.text(s.id);
+                                       out.f64(s.y_m);
+                                       out.f64(s.z_m);
+                                     }
+                                     return std::move(out.bytes());
+                                   },
+                                   {.cpu_seconds = parse_budget_s(path)});
+  ByteReader in(std::move(bytes), file);
+  const auto count = in.u64();
+  if (count > in.room(24)) throw std::runtime_error(file + ": inconsistent answer from the parser");
+  std::vector<Sensor> sensors(count);
+  for (auto& s : sensors) {
+    s.id = in.text();
+    s.y_m = in.f64();
+    s.z_m = in.f64();
+  }
+  return sensors;
 }
 
 }  // namespace hvi::io

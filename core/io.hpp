@@ -13,6 +13,10 @@
 namespace hvi::io {
 
 std::vector<Sensor> read_sensors(const std::filesystem::path& path);
+// The gauge positions of a simulator gauges.h5 (/sensors/<id>, attributes y_m,
+// z_m); parsed in a child process like read_traces_h5.
+std::vector<Sensor> read_gauge_sensors_h5(const std::filesystem::path& path);
+std::vector<Sensor> read_gauge_sensors_h5_in_process(const std::filesystem::path& path);
 void write_sensors(const std::filesystem::path& path, const std::vector<Sensor>& sensors);
 
 // Traces by extension: .h5/.hdf5 (layout in README) or CSV otherwise.
@@ -24,7 +28,11 @@ void write_traces(const std::filesystem::path& path, const TraceSet& traces);
 TraceSet read_traces(const std::vector<std::filesystem::path>& paths);
 TraceSet read_traces_csv(const std::filesystem::path& path);
 void write_traces_csv(const std::filesystem::path& path, const TraceSet& traces);
+// HDF5 is parsed in a child process, so a file that crashes the HDF5 library is
+// an InputError too; _in_process is the same reader without that (the fuzz
+// target's, so a crash there is seen and fixed).
 TraceSet read_traces_h5(const std::filesystem::path& path);
+TraceSet read_traces_h5_in_process(const std::filesystem::path& path);
 void write_traces_h5(const std::filesystem::path& path, const TraceSet& traces);
 
 // Every trace id (with a ".top"/".bottom" suffix removed) must name a sensor.

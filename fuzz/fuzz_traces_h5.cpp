@@ -1,3 +1,5 @@
+// The command's HDF5 reader: libhdf5 parses in a child process, so whatever
+// the bytes do to the library, this must return or throw InputError, in time.
 #include "core/io.hpp"
 #include "fuzz/fuzz_support.hpp"
 

@@ -4,8 +4,6 @@
 #include <cctype>
 #include <filesystem>
 
-#include <H5Cpp.h>
-
 #include "core/error.hpp"
 #include "core/io.hpp"
 #include "dsp/records.hpp"
@@ -47,30 +45,7 @@ TraceSet load_traces(const std::vector<std::string>& paths, const std::string& t
 
 std::vector<Sensor> load_sensors(const std::string& path) {
   if (has_suffix(path, ".vaex")) return vallen::read_vaex_sensors(path);
-  if (has_suffix(path, ".h5") || has_suffix(path, ".hdf5")) {
-    // The gauges of a simulation: /sensors/<id> with y_m, z_m attributes.
-    H5::Exception::dontPrint();
-    std::vector<Sensor> out;
-    try {
-      if (!fs::exists(path) || !H5::H5File::isHdf5(path))
-        throw InputError(path, "not an HDF5 file");
-      H5::H5File h5(path, H5F_ACC_RDONLY);
-      if (!h5.nameExists("/sensors")) throw InputError(path, "no /sensors group (not a gauges.h5)");
-      H5::Group g = h5.openGroup("/sensors");
-      for (hsize_t i = 0; i < g.getNumObjs() && i < 100000; ++i) {
-        const std::string id = g.getObjnameByIdx(i);
-        H5::Group s = g.openGroup(id);
-        double y = 0.0, z = 0.0;
-        s.openAttribute("y_m").read(H5::PredType::NATIVE_DOUBLE, &y);
-        s.openAttribute("z_m").read(H5::PredType::NATIVE_DOUBLE, &z);
-        out.push_back({id, y, z});
-      }
-    } catch (const H5::Exception& e) {
-      throw InputError(path, "cannot read gauge positions (" + e.getDetailMsg() + ")");
-    }
-    if (out.empty()) throw InputError(path, "no sensors");
-    return out;
-  }
+  if (has_suffix(path, ".h5") || has_suffix(path, ".hdf5")) return io::read_gauge_sensors_h5(path);
   return io::read_sensors(path);
 }
 

@@ -1,4 +1,5 @@
 // hvi: from a hypervelocity impact (simulated or measured) to a located spot.
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -12,6 +13,10 @@
 #include "core/error.hpp"
 
 int main(int argc, char** argv) {
+  // Past a file-size limit (ulimit -f) the kernel would kill us with SIGXFSZ
+  // mid-write; ignored, the write fails with EFBIG and is reported like a full
+  // disk: one line, exit 1, no file left under its final name.
+  std::signal(SIGXFSZ, SIG_IGN);
   // Ceres reports through glog; the command reports its own errors and
   // warnings in one line each, so glog stays quiet below FATAL.
   FLAGS_minloglevel = google::GLOG_FATAL;
@@ -50,6 +55,9 @@ int main(int argc, char** argv) {
   } catch (const hvi::InputError& e) {
     fmt::print(stderr, "hvi: error: {}\n", e.what());
     return 2;
+  } catch (const hvi::WriteError& e) {
+    fmt::print(stderr, "hvi: error: {}\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     fmt::print(stderr, "hvi: internal error: {}\n", e.what());
     return 1;

@@ -46,9 +46,7 @@ void face(H5::Group& parent, const std::string& name, const FaceStrain& f) {
 
 void write_gauges_h5(const std::filesystem::path& path, const SimulationSummary& s,
                      double gauge_rate_hz) {
-  io::write_atomically(path, [&](const std::filesystem::path& tmp) {
-    H5::Exception::dontPrint();
-    H5::H5File h5(tmp.string(), H5F_ACC_TRUNC);
+  io::write_h5_atomically(path, [&](H5::H5File& h5) {
     H5::Group root = h5.openGroup("/");
     attr_string(root, "scene", s.scene);
     attr_double(root, "gauge_rate_hz", gauge_rate_hz);

@@ -19,9 +19,7 @@ SnapshotSeries::SnapshotSeries(std::filesystem::path out_dir) : dir_(std::move(o
 void SnapshotSeries::write(const sph::Particles& p, double time_s) {
   const std::size_t n = p.size();
   const std::string name = fmt::format("snapshots/particles_{:05d}.h5", entries_.size());
-  io::write_atomically(dir_ / name, [&](const std::filesystem::path& tmp) {
-    H5::Exception::dontPrint();
-    H5::H5File h5(tmp.string(), H5F_ACC_TRUNC);
+  io::write_h5_atomically(dir_ / name, [&](H5::H5File& h5) {
     auto put = [&](const std::string& ds_name, const std::vector<double>& v, hsize_t cols) {
       const hsize_t dims[2] = {static_cast<hsize_t>(n), cols};
       H5::DataSpace space(cols == 1 ? 1 : 2, dims);

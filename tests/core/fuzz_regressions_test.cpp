@@ -16,12 +16,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The kept inputs of traces_h5 crashed, hung or exhausted libhdf5 until a
+// check in core/io.cpp caught them first: they must be refused by that check,
+// not by the child process dying (which contains every libhdf5 failure, e.g.
+// those of hdf5_library/ that no check of ours can see coming).
+bool caught_by_a_check(const std::string& message) {
+  return message.find("the parser failed") == std::string::npos;
+}
+
 TEST(FuzzRegressions, KeptInputsAreRejectedCleanly) {
   const std::map<std::string, std::function<void(const fs::path&)>> readers{
       {"sensors", [](const fs::path& p) { hvi::io::read_sensors(p); }},
       {"arrivals", [](const fs::path& p) { hvi::io::read_arrivals(p); }},
       {"traces_csv", [](const fs::path& p) { hvi::io::read_traces_csv(p); }},
       {"traces_h5", [](const fs::path& p) { hvi::io::read_traces_h5(p); }},
+      {"hdf5_library", [](const fs::path& p) { hvi::io::read_traces_h5(p); }},
       {"material", [](const fs::path& p) { hvi::read_material_file(p); }},
   };
   const fs::path root = fs::path(HVI_SOURCE_DIR) / "tests/fuzz-regressions";
@@ -35,6 +44,9 @@ TEST(FuzzRegressions, KeptInputsAreRejectedCleanly) {
         reader->second(f.path());
       } catch (const hvi::InputError& e) {
         EXPECT_NE(std::string(e.what()).find(f.path().string()), std::string::npos) << e.what();
+        if (dir.path().filename() == "traces_h5") {
+          EXPECT_TRUE(caught_by_a_check(e.what())) << e.what();
+        }
       }
     }
   }

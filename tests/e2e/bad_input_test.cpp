@@ -2,8 +2,10 @@
 // with one line naming the option or file, and writes nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "tests/e2e/cli_support.hpp"
@@ -142,6 +144,77 @@ TEST_F(BadInput, AnalyzeKeepsFiguresApartAndBoundsItsWork) {
   }
   expect_bad_input("analyze " + write("wide.csv", wide) + " --out " + (dir_ / "w").string(),
                    "--force");
+}
+
+}  // namespace
+
+namespace {
+
+// Exit code and stderr of hvi run under a file-size limit (ulimit -f, in KB).
+hvi::test::Result run_limited(int kilobytes, const std::string& args, const fs::path& err) {
+  const std::string cmd = "ulimit -f " + std::to_string(kilobytes) + "; " + std::string(HVI_EXE) +
+                          " " + args + " >/dev/null 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  hvi::test::Result r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err);
+  r.err.assign(std::istreambuf_iterator<char>(in), {});
+  return r;
+}
+
+void expect_no_temporaries(const fs::path& dir) {
+  if (!fs::exists(dir)) return;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+// A full disk (here a file-size limit) is bad luck, not a crash: one line,
+// exit 1, no file under its final name, no temporary left. HDF5 writes (the
+// run's snapshots and gauges.h5) and text writes (the analysis's figures).
+TEST_F(BadInput, AFullDiskStopsCleanlyWithOneLine) {
+  const fs::path out = dir_ / "full";
+  const auto run = run_limited(200, "run " + data("scenes/default.toml") + " --out " + out.string(),
+                               dir_ / "run.err");
+  EXPECT_EQ(run.code, 1) << run.err;
+  EXPECT_EQ(run.err.rfind("hvi: error: ", 0), 0u) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_NE(run.err.find("File too large"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(out / "gauges.h5"));
+  expect_no_temporaries(out);
+
+  const fs::path an = dir_ / "an";
+  const auto analyze =
+      run_limited(4, "analyze " + data("traces/default-run/traces.csv") + " --out " + an.string(),
+                  dir_ / "an.err");
+  EXPECT_EQ(analyze.code, 1) << analyze.err;
+  EXPECT_EQ(std::count(analyze.err.begin(), analyze.err.end(), '\n'), 1) << analyze.err;
+  EXPECT_NE(analyze.err.find("cannot write"), std::string::npos) << analyze.err;
+  expect_no_temporaries(an);
+}
+
+// An output file whose name is taken by a directory is bad input (exit 2), not
+// a failed rename (exit 1).
+TEST_F(BadInput, AnOutputNameTakenByADirectory) {
+  fs::create_directories(dir_ / "picks.csv");
+  expect_bad_input(
+      "pick " + data("traces/default-run/traces.csv") + " --out " + (dir_ / "picks.csv").string(),
+      "is a directory");
+}
+
+// A writer killed outright leaves "<name>.tmp-<pid>"; the next write of that
+// name removes it (its process is gone), and keeps another live process's.
+TEST_F(BadInput, TemporariesOfDeadProcessesAreRemoved) {
+  const fs::path out = dir_ / "picks.csv";
+  write("picks.csv.tmp-999999999", "half");
+  const std::string live = "picks.csv.tmp-" + std::to_string(::getpid());
+  write(live, "mine");
+  ASSERT_EQ(
+      hvi::test::run("pick " + data("traces/default-run/traces.csv") + " --out " + out.string())
+          .code,
+      0);
+  EXPECT_FALSE(fs::exists(dir_ / "picks.csv.tmp-999999999"));
+  EXPECT_TRUE(fs::exists(dir_ / live));
+  EXPECT_TRUE(fs::exists(out));
 }
 
 }  // namespace

@@ -164,6 +164,17 @@ TEST_F(Cli, ReadsTheSimulatorsGaugesFile) {
   ASSERT_EQ(set.traces.size(), csv.traces.size());
   EXPECT_EQ(set.samples(), csv.samples());
   ASSERT_EQ(run("analyze " + gauges + " --out " + (dir_ / "an").string()).code, 0);
+  // Its gauge positions, read in a child process, are the scene's sensors.
+  const auto sensors = hvi::io::read_gauge_sensors_h5(gauges);
+  const auto in_process = hvi::io::read_gauge_sensors_h5_in_process(gauges);
+  ASSERT_EQ(sensors.size(), in_process.size());
+  ASSERT_GE(sensors.size(), 3u);
+  for (std::size_t i = 0; i < sensors.size(); ++i) {
+    EXPECT_EQ(sensors[i].id, in_process[i].id);
+    EXPECT_EQ(sensors[i].y_m, in_process[i].y_m);
+    EXPECT_EQ(sensors[i].z_m, in_process[i].z_m);
+    EXPECT_NE(set.find(sensors[i].id + ".top"), nullptr) << sensors[i].id;
+  }
 }
 
 // The default scene's traces (data/traces/default-run, written by `hvi run
