@@ -27,8 +27,15 @@ namespace {
 // the slack absorbs the rounding of times printed with ~9 significant digits.
 constexpr double kUniformTolerance = 1e-3;
 
+// Ids name HDF5 datasets (/traces/<id>) and output files: no '/', no control
+// characters, not "." or "..", at most 256 bytes.
 void check_id(const std::string& id, const std::string& where) {
   if (id.empty()) throw InputError(where, "empty id");
+  if (id.size() > 256) throw InputError(where, "an id longer than 256 characters");
+  if (id == "." || id == "..") throw InputError(where, "id '" + id + "' (expected a name)");
+  for (const char c : id)
+    if (c == '/' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      throw InputError(where, "id '" + id + "' holds a '/' or a control character");
 }
 
 std::string format_double(double v) {

@@ -179,6 +179,38 @@ ProfileRegion map_profile(const std::vector<Observation>& obs, const TravelTimeM
 
 // Local minima of chi2_p on a 256-pixel grid over the whole region, lowest first,
 // at least `min_separation` from (y0, z0): starts for other basins.
+// The spread of the sensors along and across their principal line (standard
+// deviations of their positions), and that line through their centroid.
+struct ArrayShape {
+  double cy_m = 0, cz_m = 0, uy = 1, uz = 0, along_m = 0, across_m = 0;
+};
+// Below this across/along ratio the array counts as a line (the ratio is a
+// judgement, not a law: whether the mirror image is rejected depends on the
+// pick errors, which the basin logic then weighs).
+constexpr double kCollinearRatio = 0.05;
+
+ArrayShape array_shape(const std::vector<Observation>& obs) {
+  ArrayShape a;
+  const double n = static_cast<double>(obs.size());
+  for (const auto& o : obs) {
+    a.cy_m += o.y_m / n;
+    a.cz_m += o.z_m / n;
+  }
+  double syy = 0, szz = 0, syz = 0;
+  for (const auto& o : obs) {
+    syy += (o.y_m - a.cy_m) * (o.y_m - a.cy_m) / n;
+    szz += (o.z_m - a.cz_m) * (o.z_m - a.cz_m) / n;
+    syz += (o.y_m - a.cy_m) * (o.z_m - a.cz_m) / n;
+  }
+  const double mean = 0.5 * (syy + szz), half = std::hypot(0.5 * (syy - szz), syz);
+  a.along_m = std::sqrt(mean + half);
+  a.across_m = std::sqrt(std::max(0.0, mean - half));
+  const double angle = 0.5 * std::atan2(2.0 * syz, syy - szz);
+  a.uy = std::cos(angle);
+  a.uz = std::sin(angle);
+  return a;
+}
+
 std::vector<std::pair<double, double>> basin_starts(const std::vector<Observation>& obs,
                                                     const TravelTimeModel& model,
                                                     const Region& region, bool auto_speed,
@@ -393,8 +425,22 @@ Summary locate(const std::vector<Sensor>& sensors, const std::vector<Arrival>& a
     const auto t = clock_type::now();
     // The grid's chi2 sits above the basin's floor by up to ~1/4 per observation.
     const double limit = fin.chi2 + 4.0 * scale0 + 0.25 * static_cast<double>(out.used.size());
-    const auto starts = basin_starts(out.used, model, region, auto_speed, 1.0 / fin.speed_m_s, s_lo,
-                                     s_hi, fin.y_m, fin.z_m, apart, limit);
+    auto starts = basin_starts(out.used, model, region, auto_speed, 1.0 / fin.speed_m_s, s_lo, s_hi,
+                               fin.y_m, fin.z_m, apart, limit);
+    // Sensors on (or near) one line cannot tell a spot from its mirror image
+    // across that line, wherever the region ends: that image is always tried.
+    const ArrayShape shape = array_shape(out.used);
+    if (shape.across_m < kCollinearRatio * shape.along_m) {
+      const double dy = fin.y_m - shape.cy_m, dz = fin.z_m - shape.cz_m;
+      const double along = dy * shape.uy + dz * shape.uz;
+      starts.emplace_back(shape.cy_m + 2.0 * along * shape.uy - dy,
+                          shape.cz_m + 2.0 * along * shape.uz - dz);
+      out.warnings.push_back(fmt::format(
+          "the {} sensors lie nearly on one line ({:.3g} mm across it, {:.3g} mm along it): the "
+          "side of the line the spot is on is poorly determined, so its mirror image was tried "
+          "as a second solution",
+          out.used.size(), shape.across_m * 1e3, shape.along_m * 1e3));
+    }
     refine_s += seconds_since(t);
     for (const auto& [y, z] : starts) {
       RefineSummary f = run_refine(out.used, y, z, fin.speed_m_s, true);
@@ -477,6 +523,12 @@ Summary locate(const std::vector<Sensor>& sensors, const std::vector<Arrival>& a
   out.t0_s = fin.t0_s;
   out.speed_m_s = fin.speed_m_s;
   out.speed_estimated = auto_speed;
+  if (auto_speed && (fin.speed_m_s <= 1.01 * opt.auto_speed_min_m_s ||
+                     fin.speed_m_s >= 0.99 * opt.auto_speed_max_m_s))
+    out.warnings.push_back(fmt::format(
+        "the fitted speed {:.0f} m/s is at the search bound ({:.0f} to {:.0f} m/s): the arrivals "
+        "do not determine it; give --speed",
+        fin.speed_m_s, opt.auto_speed_min_m_s, opt.auto_speed_max_m_s));
   out.rms_residual_s = fin.rms_residual_s;
   out.residuals_s = fin.residuals_s;
   out.chi2 = fin.chi2;

@@ -562,6 +562,7 @@ nlohmann::json SimulationSummary::to_json() const {
   nlohmann::json j;
   j["scene"] = scene;
   j["effects"] = effects;
+  j["warnings"] = warnings;
   j["steps"] = steps;
   j["wall_s"] = wall_s;
   j["cpu_s"] = cpu_s;
@@ -641,9 +642,31 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
     out.first_contact_s =
         std::max(0.0, ((r + scene.resolution.sph_spacing_m) * c - r) / (pr.velocity_m_s * c));
   }
-  if (model.sph && scene.projectile.shape == Shape::sphere)
+  if (model.sph && scene.projectile.shape == Shape::sphere) {
     out.maiden_hole_diameter_m = maiden_hole_diameter_m(
         scene.projectile.diameter_m, scene.target.thickness_m, scene.projectile.velocity_m_s);
+    // A lattice sphere of few spacings carries the wrong mass (below one
+    // spacing it is one whole particle): say so with the numbers.
+    const auto& particles = model.sph->particles();
+    double modelled = 0.0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+      if (particles.material[i] == 0) modelled += particles.mass[i], ++count;
+    const int copies = (scene.physics.symmetry_y ? 2 : 1) * (scene.physics.symmetry_z ? 2 : 1);
+    modelled *= copies;
+    const auto& pr = scene.projectile;
+    const double dx = scene.resolution.sph_spacing_m;
+    const double sphere =
+        pr.material.density_kg_m3 * std::numbers::pi / 6.0 * std::pow(pr.diameter_m, 3);
+    const double ratio = modelled / sphere;
+    if (pr.diameter_m < 2.0 * dx || std::abs(ratio - 1.0) > 0.1)
+      out.warnings.push_back(fmt::format(
+          "the projectile ({:.3g} mm) spans {:.2g} particle spacings of {:.3g} mm: {} particle(s) "
+          "of {:.3g} mg in all, {:.3g} x the sphere's {:.3g} mg; set resolution.sph_spacing_m "
+          "below {:.3g} mm",
+          pr.diameter_m * 1e3, pr.diameter_m / dx, dx * 1e3, count * copies, modelled * 1e6, ratio,
+          sphere * 1e6, pr.diameter_m / 4.0 * 1e3));
+  }
 
   std::unique_ptr<output::SnapshotSeries> snapshots;
   if (!options.out_dir.empty() && model.sph && scene.time.snapshot_interval_s > 0.0) {

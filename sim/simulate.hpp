@@ -115,6 +115,9 @@ struct ComponentTiming {
 struct SimulationSummary {
   std::string scene;
   std::vector<std::string> effects;
+  // Degenerate setups the run went on with (summary.json "warnings", stderr),
+  // e.g. a projectile too small for the particle spacing.
+  std::vector<std::string> warnings;
   std::size_t steps = 0;
   double wall_s = 0.0;
   double cpu_s = 0.0;  // process CPU seconds of the whole call (timing.total)

@@ -77,9 +77,10 @@ nlohmann::json write_analysis(const TraceSet& traces, const AnalysisRequest& req
     nlohmann::json j = channel_json(g.raw);
     j["id"] = g.id;
     j["channels"] = g.channels;
-    // Ids that map to one file name ("a b", "a_b", "a/b") get numbered stems.
+    // Ids that map to one file name ("a b", "a_b", "a:b") get numbered stems.
     std::string stem = file_stem(g.id);
-    for (int k = 2; !stems.insert(stem).second; ++k) stem = file_stem(g.id) + "-" + std::to_string(k);
+    for (int k = 2; !stems.insert(stem).second; ++k)
+      stem = file_stem(g.id) + "-" + std::to_string(k);
     std::optional<double> r = request.distance_all_m;
     if (auto it = request.distance_m.find(g.id); it != request.distance_m.end()) r = it->second;
     if (r) j["source_distance_m"] = *r;

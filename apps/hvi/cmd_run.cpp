@@ -23,6 +23,7 @@
 #include "locate/render.hpp"
 #include "sim/scene.hpp"
 #include "sim/simulate.hpp"
+#include "sim/work.hpp"
 
 namespace hvi::app {
 
@@ -36,10 +37,12 @@ struct RunArgs {
   int threads = 0;
   bool quiet = false;
   bool no_scalograms = false;
+  bool force = false;
 };
 
 int run_pipeline(const RunArgs& a) {
   const sim::Scene scene = sim::load_scene(a.scene, a.overrides);
+  if (!a.force) sim::check_work(scene, a.scene);
   // What would only fail after the simulation fails now.
   if (scene.sensors.size() < 3)
     throw InputError(a.scene, fmt::format("{} sensor(s): `hvi run` locates the impact and needs at "
@@ -55,6 +58,7 @@ int run_pipeline(const RunArgs& a) {
   sim_options.threads = a.threads;
   sim_options.stop = interrupt.flag();
   const sim::SimulationSummary sim_summary = sim::simulate(scene, sim_options);
+  for (const auto& w : sim_summary.warnings) fmt::print(stderr, "hvi run: warning: {}\n", w);
   fmt::print("simulated {}: {} steps, {} particles, {} elements, {:.1f} s wall\n", scene.name,
              sim_summary.steps, sim_summary.particles, sim_summary.elements, sim_summary.wall_s);
   if (sim_summary.interrupted) {
@@ -155,6 +159,9 @@ Runner add_run(CLI::App& app) {
       ->check(thread_count());
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_flag("--no-scalograms", a->no_scalograms, "spectra only in the analysis");
+  cmd->add_flag("--force", a->force,
+                "simulate a scene beyond the work bounds (2e7 particles or elements, 3e10 "
+                "particle-steps, 5e11 element-steps)");
   return [a] {
     if (!a->speed.empty() && a->speed != "auto") {
       const double v = parse_number(a->speed, "--speed");

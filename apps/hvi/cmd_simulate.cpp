@@ -12,6 +12,7 @@
 #include "apps/hvi/options.hpp"
 #include "sim/scene.hpp"
 #include "sim/simulate.hpp"
+#include "sim/work.hpp"
 
 namespace hvi::app {
 
@@ -23,6 +24,7 @@ struct SimulateArgs {
   std::string out;
   int threads = 0;
   bool quiet = false;
+  bool force = false;
 };
 
 }  // namespace
@@ -41,9 +43,13 @@ Runner add_simulate(CLI::App& app) {
       ->capture_default_str()
       ->check(thread_count());
   cmd->add_flag("--quiet", args->quiet, "no progress line");
+  cmd->add_flag("--force", args->force,
+                "simulate a scene beyond the work bounds (2e7 particles or elements, 3e10 "
+                "particle-steps, 5e11 element-steps)");
 
   return [args] {
     const sim::Scene scene = sim::load_scene(args->scene, args->overrides);
+    if (!args->force) sim::check_work(scene, args->scene);
     sim::InterruptGuard interrupt;
     sim::SimulateOptions options;
     options.out_dir = args->out;
@@ -53,6 +59,7 @@ Runner add_simulate(CLI::App& app) {
     const sim::SimulationSummary s = sim::simulate(scene, options);
     std::string effects;
     for (const auto& e : s.effects) effects += (effects.empty() ? "" : ",") + e;
+    for (const auto& w : s.warnings) fmt::print(stderr, "hvi simulate: warning: {}\n", w);
     fmt::print("{}: {} steps, {} particles, {} elements, {:.1f} s wall, energy error {:.2e} [{}]\n",
                scene.name, s.steps, s.particles, s.elements, s.wall_s, s.energy_error, effects);
     const auto& tm = s.timing;

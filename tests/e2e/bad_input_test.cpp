@@ -52,6 +52,15 @@ TEST_F(BadInput, WorkBeyondItsBoundIsRefusedWithTheEstimate) {
                    "about 190 s");
   expect_bad_input("dispersion --material al2024 --thickness 2 --out " + out, "0.1 m");
   EXPECT_FALSE(fs::exists(out));
+  // Scenes: a spacing slip and a projectile larger than the plate hung before.
+  const std::string sim = (dir_ / "sim").string();
+  expect_bad_input("simulate " + data("scenes/default.toml") +
+                       " --set resolution.sph_spacing_m=1e-7 --out " + sim,
+                   "resolution.sph_spacing_m: the scene needs about 5.3e+14 SPH particles");
+  expect_bad_input(
+      "run " + data("scenes/default.toml") + " --set projectile.diameter_m=0.5 --out " + sim,
+      "projectile.diameter_m: the scene needs about 1e+09 SPH particles");
+  EXPECT_FALSE(fs::exists(dir_ / "sim" / "gauges.h5"));
 }
 
 TEST_F(BadInput, ImpossibleGeometryAndTimes) {
@@ -122,10 +131,11 @@ TEST_F(BadInput, SceneAndRunErrorsComeBeforeTheSimulation) {
 
 namespace {
 
-// Ids that share a file name get their own figures; a thousand columns are
-// refused with the estimate unless --force.
+// Ids that share a file name get their own figures; an id no HDF5 dataset can
+// be named after is refused; a thousand columns are refused with the estimate
+// unless --force.
 TEST_F(BadInput, AnalyzeKeepsFiguresApartAndBoundsItsWork) {
-  std::string text = "time_s,a b,a_b,a/b\n";
+  std::string text = "time_s,a b,a_b,a:b\n";
   for (int k = 0; k < 64; ++k)
     text += std::to_string(k * 1e-6) + ",0," + std::to_string(k == 30 ? 1.0 : 0.0) + ",0\n";
   const std::string csv = write("ids.csv", text);
@@ -134,6 +144,9 @@ TEST_F(BadInput, AnalyzeKeepsFiguresApartAndBoundsItsWork) {
   EXPECT_TRUE(fs::exists(an / "a_b_spectrum.png"));
   EXPECT_TRUE(fs::exists(an / "a_b-2_spectrum.png"));
   EXPECT_TRUE(fs::exists(an / "a_b-3_spectrum.png"));
+  expect_bad_input("analyze " + write("slash.csv", "time_s,a/b\n0,1\n1e-6,2\n") + " --out " +
+                       (dir_ / "s").string(),
+                   "slash.csv:1: id 'a/b' holds a '/'");
   std::string wide = "time_s";
   for (int c = 0; c < 200; ++c) wide += ",c" + std::to_string(c);
   wide += "\n";

@@ -189,6 +189,14 @@ TEST(Locator, CollinearSensorsStayStable) {
   EXPECT_NEAR(s.y_m, 0.02, 1e-6);
   EXPECT_NEAR(std::abs(s.z_m), 0.05, 1e-6);
   EXPECT_TRUE(std::isfinite(s.sigma_y_m));
+  // Never silently one side: both images are candidates, a warning names the
+  // line, and sigma_z spans the two (the side is unknown).
+  ASSERT_EQ(s.candidates.size(), 2u);
+  EXPECT_NEAR(s.candidates[0].z_m, -s.candidates[1].z_m, 1e-6);
+  EXPECT_TRUE(std::any_of(s.warnings.begin(), s.warnings.end(), [](const std::string& w) {
+    return w.find("nearly on one line") != std::string::npos;
+  }));
+  EXPECT_GE(s.sigma_z_m, 0.05);
   // On the line: the normal direction is undetermined to first order.
   const Summary on = locate(sensors, exact_arrivals(sensors, 0.01, 0.0), fixed_speed());
   EXPECT_NEAR(on.y_m, 0.01, 1e-5);
@@ -196,6 +204,27 @@ TEST(Locator, CollinearSensorsStayStable) {
   EXPECT_TRUE(std::isfinite(on.y_m) && std::isfinite(on.z_m));
   const auto j = to_json(on);  // must serialise whatever the covariance
   EXPECT_TRUE(j.contains("sigma_z_m"));
+}
+
+// Arrivals that do not fix the speed (all equal: the centre of a square, at
+// any speed) leave the fitted speed wherever the search ended; it is reported
+// as such.
+TEST(Locator, ASpeedAtItsSearchBoundIsAWarning) {
+  const std::vector<Sensor> square = {
+      {"a", 0.0, 0.0}, {"b", 0.1, 0.0}, {"c", 0.0, 0.1}, {"d", 0.1, 0.1}, {"e", 0.05, 0.25}};
+  std::vector<Arrival> equal;
+  for (const auto& q : square) equal.push_back({q.id, 1e-5, 1.0});
+  equal.pop_back();
+  const std::vector<Sensor> four(square.begin(), square.end() - 1);
+  const Summary s = locate(four, equal, Options{});
+  EXPECT_TRUE(std::any_of(s.warnings.begin(), s.warnings.end(), [](const std::string& w) {
+    return w.find("at the search bound") != std::string::npos;
+  })) << s.speed_m_s;
+  // A speed the arrivals do fix is not flagged.
+  const Summary fixed = locate(square, exact_arrivals(square, 0.03, 0.04, 5600.0), Options{});
+  EXPECT_FALSE(std::any_of(fixed.warnings.begin(), fixed.warnings.end(), [](const std::string& w) {
+    return w.find("search bound") != std::string::npos;
+  }));
 }
 
 TEST(Locator, SourceExactlyOnASensor) {
