@@ -19,6 +19,7 @@
 #include "core/error.hpp"
 #include "core/io.hpp"
 #include "core/material.hpp"
+#include "core/output_dir.hpp"
 #include "dsp/analysis.hpp"
 #include "dsp/figures.hpp"
 
@@ -75,7 +76,9 @@ int run_analyze(const AnalyzeArgs& a) {
   }
   request.options.pick.method = dsp::parse_pick_method(a.method);
   request.options.scalograms = !a.no_scalograms;
+  io::OutputDirectory out_dir(a.out, {"analysis.json"});
   const nlohmann::json report = write_analysis(traces, request, a.out);
+  out_dir.finish();
   fmt::print("analysed {} gauges from {} -> {}\n", report["traces"].size(), a.traces,
              (std::filesystem::path(a.out) / "analysis.json").string());
   return 0;

@@ -20,6 +20,7 @@
 #include "apps/hvi/options.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/output_dir.hpp"
 #include "locate/events.hpp"
 #include "locate/locator.hpp"
 #include "locate/render.hpp"
@@ -158,7 +159,7 @@ int run_events(const EventsArgs& a) {
     events.push_back(std::move(e));
   }
 
-  io::ensure_directory(a.out);
+  io::OutputDirectory out_dir(a.out, {"events.csv", "events.json", "events.png"});
   const std::filesystem::path dir(a.out);
   std::string csv =
       "event,time_s,y_m,z_m,sigma_y_m,sigma_z_m,speed_m_s,sensors_used,rms_residual_s,status\n";
@@ -209,6 +210,7 @@ int run_events(const EventsArgs& a) {
       dir / "events.png", marks, sensors,
       fmt::format("{}: {} events, {} located", std::filesystem::path(a.file).filename().string(),
                   events.size(), marks.size()));
+  out_dir.finish();
   for (const auto& e : events) {
     if (e.where)
       fmt::print("event {}: ({:.4f}, {:.4f}) m +- ({:.4f}, {:.4f}), {} sensors, {}\n", e.number,

@@ -17,6 +17,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/io.hpp"
+#include "core/output_dir.hpp"
 #include "dsp/pickers.hpp"
 #include "locate/locator.hpp"
 #include "locate/render.hpp"
@@ -137,7 +138,7 @@ Runner add_locate(CLI::App& app) {
     }
     const locate::Summary s = locate::locate(sensors, arrivals, opt);
 
-    io::ensure_directory(a->out);
+    io::OutputDirectory out_dir(a->out, {"location.json", "image.png", "arrivals.csv"});
     const std::filesystem::path dir(a->out);
     if (!a->traces.empty()) io::write_arrivals(dir / "arrivals.csv", arrivals);
     nlohmann::json j = locate::to_json(s);
@@ -150,6 +151,7 @@ Runner add_locate(CLI::App& app) {
     ro.true_z_m = a->true_z;
     locate::render_png(dir / "image.png", s, sensors, ro);
     io::write_json(dir / "location.json", j);
+    out_dir.finish();
     for (const auto& w : s.warnings) fmt::print(stderr, "hvi locate: warning: {}\n", w);
     fmt::print(
         "hvi locate: y = {:.3f} mm +- {:.3f}, z = {:.3f} mm +- {:.3f}, v = {:.0f} m/s, "

@@ -18,6 +18,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/io.hpp"
+#include "core/output_dir.hpp"
 #include "dsp/pickers.hpp"
 #include "locate/locator.hpp"
 #include "locate/render.hpp"
@@ -49,7 +50,8 @@ int run_pipeline(const RunArgs& a) {
                                           "least 3 (`hvi simulate` runs without)",
                                           scene.sensors.size()));
   const std::filesystem::path out = a.out;
-  io::ensure_directory(out);
+  io::OutputDirectory out_dir(out, {"summary.json", "gauges.h5", "traces.csv", "sensors.csv",
+                                    "arrivals.csv", "location.json", "image.png"});
 
   sim::InterruptGuard interrupt;
   sim::SimulateOptions sim_options;
@@ -63,6 +65,7 @@ int run_pipeline(const RunArgs& a) {
              sim_summary.steps, sim_summary.particles, sim_summary.elements, sim_summary.wall_s);
   if (sim_summary.interrupted) {
     fmt::print(stderr, "hvi: interrupted during the simulation; partial results in {}\n", a.out);
+    out_dir.finish();
     return interrupt.exit_code();
   }
   const TraceSet& traces = sim_summary.traces;
@@ -86,6 +89,7 @@ int run_pipeline(const RunArgs& a) {
   // ^C (or SIGTERM) after the simulation stops between stages: each output is whole.
   if (interrupt.requested()) {
     fmt::print(stderr, "hvi: interrupted after the analysis; results so far in {}\n", a.out);
+    out_dir.finish();
     return interrupt.exit_code();
   }
 
@@ -124,6 +128,7 @@ int run_pipeline(const RunArgs& a) {
   summary["error_m"] = error_m;
   summary["images"] = {{"location", "image.png"}, {"analysis", "analysis/"}};
   io::write_json(out / "summary.json", summary);
+  out_dir.finish();
   for (const auto& w : where.warnings) fmt::print(stderr, "hvi run: warning: {}\n", w);
   if (sim_summary.first_contact_s)
     fmt::print("source time {:.3f} us (first contact {:.3f} us), speed {:.0f} m/s{}\n",

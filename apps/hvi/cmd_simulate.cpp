@@ -10,6 +10,7 @@
 
 #include "apps/hvi/commands.hpp"
 #include "apps/hvi/options.hpp"
+#include "core/output_dir.hpp"
 #include "sim/scene.hpp"
 #include "sim/simulate.hpp"
 #include "sim/work.hpp"
@@ -50,6 +51,8 @@ Runner add_simulate(CLI::App& app) {
   return [args] {
     const sim::Scene scene = sim::load_scene(args->scene, args->overrides);
     if (!args->force) sim::check_work(scene, args->scene);
+    io::OutputDirectory out_dir(args->out,
+                                {"summary.json", "gauges.h5", "traces.csv", "sensors.csv"});
     sim::InterruptGuard interrupt;
     sim::SimulateOptions options;
     options.out_dir = args->out;
@@ -57,6 +60,7 @@ Runner add_simulate(CLI::App& app) {
     options.threads = args->threads;
     options.stop = interrupt.flag();
     const sim::SimulationSummary s = sim::simulate(scene, options);
+    out_dir.finish();
     std::string effects;
     for (const auto& e : s.effects) effects += (effects.empty() ? "" : ",") + e;
     for (const auto& w : s.warnings) fmt::print(stderr, "hvi simulate: warning: {}\n", w);

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <thread>
 
 #include "tests/e2e/cli_support.hpp"
 
@@ -228,6 +229,46 @@ TEST_F(BadInput, TemporariesOfDeadProcessesAreRemoved) {
   EXPECT_FALSE(fs::exists(dir_ / "picks.csv.tmp-999999999"));
   EXPECT_TRUE(fs::exists(dir_ / live));
   EXPECT_TRUE(fs::exists(out));
+}
+
+}  // namespace
+
+namespace {
+
+// A second command into the same --out leaves no figure of the first behind
+// (they would read as this run's), and the user's own files stay.
+TEST_F(BadInput, ASecondRunIntoTheSameOutLeavesNothingStale) {
+  const fs::path an = dir_ / "an";
+  auto traces = [&](const std::string& name, const std::string& id) {
+    std::string text = "time_s," + id + "\n";
+    for (int k = 0; k < 64; ++k)
+      text += std::to_string(k * 1e-6) + "," + std::to_string(k == 30 ? 1.0 : 0.0) + "\n";
+    return write(name, text);
+  };
+  ASSERT_EQ(hvi::test::run("analyze " + traces("one.csv", "first") + " --no-scalograms --out " +
+                           an.string())
+                .code,
+            0);
+  ASSERT_TRUE(fs::exists(an / "first_spectrum.png"));
+  std::ofstream(an / "my-notes.txt") << "mine";
+  std::this_thread::sleep_for(std::chrono::milliseconds(120));
+  ASSERT_EQ(hvi::test::run("analyze " + traces("two.csv", "second") + " --no-scalograms --out " +
+                           an.string())
+                .code,
+            0);
+  EXPECT_TRUE(fs::exists(an / "second_spectrum.png"));
+  EXPECT_FALSE(fs::exists(an / "first_spectrum.png"));
+  EXPECT_TRUE(fs::exists(an / "my-notes.txt"));
+}
+
+// summary.json taken by a directory: refused before the simulation, so no
+// gauges.h5 is left without its summary.
+TEST_F(BadInput, ATakenSummaryNameIsRefusedBeforeSimulating) {
+  const fs::path out = dir_ / "sim";
+  fs::create_directories(out / "summary.json");
+  expect_bad_input("simulate " + data("scenes/pencil-lead-break.toml") + " --out " + out.string(),
+                   "summary.json: is a directory");
+  EXPECT_FALSE(fs::exists(out / "gauges.h5"));
 }
 
 }  // namespace
