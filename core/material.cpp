@@ -8,6 +8,7 @@
 
 #include "core/data_path.hpp"
 #include "core/error.hpp"
+#include "core/toml_guard.hpp"
 
 namespace hvi {
 
@@ -67,12 +68,7 @@ std::string where(const std::filesystem::path& path, const toml::node& node) {
 }  // namespace
 
 Material read_material_file(const std::filesystem::path& path) {
-  toml::table doc;
-  try {
-    doc = toml::parse_file(path.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(path.string(), e.source().begin.line, std::string(e.description()));
-  }
+  const toml::table doc = parse_toml_file(path.string());
   Material m;
   m.name = path.stem().string();
   std::map<std::string, bool> seen;

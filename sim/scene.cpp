@@ -14,6 +14,7 @@
 #include <toml++/toml.h>
 
 #include "core/error.hpp"
+#include "core/toml_guard.hpp"
 
 namespace hvi::sim {
 
@@ -378,7 +379,10 @@ toml::table override_value(const Key* key, const std::string& name, const std::s
     return t;
   }
   try {
+    check_toml_text("v = " + raw, "--set " + name);
     return toml::parse("v = " + raw);
+  } catch (const InputError&) {
+    throw InputError("--set " + name, "'" + raw + "' is not a TOML value toml++ can read");
   } catch (const toml::parse_error&) {
     std::string expect = key ? type_name(key->type) : "a TOML value";
     if (key && key->type == Type::boolean) expect += "";
@@ -698,13 +702,8 @@ void resolve_and_validate(Scene& s, Context& ctx, const Pending& pending) {
 Scene load_scene(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
   Context ctx;
   ctx.file = path.string();
-  toml::table doc;
   if (!std::filesystem::is_regular_file(path)) throw InputError(ctx.file, "no such scene file");
-  try {
-    doc = toml::parse_file(ctx.file);
-  } catch (const toml::parse_error& e) {
-    throw InputError(ctx.file, e.source().begin.line, std::string(e.description()));
-  }
+  toml::table doc = parse_toml_file(ctx.file);
 
   Pending pending;
   const std::vector<Key> keys = make_registry(pending);
