@@ -8,6 +8,8 @@
 #include <limits>
 #include <queue>
 
+#include <fmt/format.h>
+
 #include "core/error.hpp"
 #include "dsp/filter.hpp"
 #include "dsp/mode_split.hpp"
@@ -441,8 +443,9 @@ double cfd_onset(const Prepared& p, double crossing, double dt, const PickOption
 void validate(std::span<const double> x, double dt, const PickOptions& o) {
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw InputError("pick", "sampling interval must be positive");
-  for (double v : x)
-    if (!std::isfinite(v)) throw InputError("pick", "trace holds a non-finite sample");
+  for (std::size_t k = 0; k < x.size(); ++k)
+    if (!std::isfinite(x[k]))
+      throw InputError("pick", fmt::format("sample {} of the trace is not finite ({})", k, x[k]));
   auto positive = [](double v, const char* name) {
     if (!(v > 0.0) || !std::isfinite(v)) throw InputError(name, "must be positive");
   };
@@ -567,8 +570,12 @@ std::vector<Arrival> pick_arrivals(const TraceSet& traces, const PickOptions& op
   for (Index i = 0; i < n; ++i) {
     try {
       const Trace& t = channels.traces[i];
-      const Pick pk = pick_arrival(t.samples, channels.t0_s, channels.dt_s, options, t.trigger_s);
-      out[i] = Arrival{t.id, pk.arrival_s, pk.quality};
+      try {
+        const Pick pk = pick_arrival(t.samples, channels.t0_s, channels.dt_s, options, t.trigger_s);
+        out[i] = Arrival{t.id, pk.arrival_s, pk.quality};
+      } catch (const InputError& e) {
+        throw InputError("trace '" + t.id + "'", e.what());  // which of the traces
+      }
     } catch (...) {
 #pragma omp critical(hvi_pick_error)
       if (!error) error = std::current_exception();
