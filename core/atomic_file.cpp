@@ -100,8 +100,15 @@ void write_atomically(const fs::path& path, const std::function<void(const fs::p
   fs::path tmp = path;
   tmp += ".tmp-" + std::to_string(::getpid());
   std::error_code ec;
+  if (path.empty()) throw InputError("--out", "an empty file name");
   if (fs::is_directory(path, ec))
     throw InputError(path.string(), "is a directory (expected the name of a file to write)");
+  // A device or a pipe would be replaced by the rename (/dev/null a regular file).
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    throw InputError(path.string(), "is not a regular file (a device or a pipe): hvi writes files");
+  const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent, ec))
+    throw InputError(path.string(), "its directory " + parent.string() + " does not exist");
   remove_stale_temporaries(path);
   const DeferredSignals hold;
   try {
@@ -125,12 +132,20 @@ void write_text(const fs::path& path, std::string_view text) {
   });
 }
 
+// Every JSON output says which hvi wrote it (DESIGN.md).
 void write_json(const fs::path& path, const nlohmann::json& value) {
+  if (value.is_object() && !value.contains("hvi_version")) {
+    nlohmann::json stamped = value;
+    stamped["hvi_version"] = HVI_VERSION;
+    write_text(path, stamped.dump(2) + "\n");
+    return;
+  }
   write_text(path, value.dump(2) + "\n");
 }
 
 void ensure_directory(const fs::path& dir) {
   std::error_code ec;
+  if (dir.empty()) throw InputError("--out", "an empty directory name");
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw InputError(dir.string(), "exists and is not a directory");
   fs::create_directories(dir, ec);

@@ -41,6 +41,7 @@ std::string join(const std::vector<std::string>& names) {
 CsvTable read_csv(const std::filesystem::path& path) {
   CsvTable table;
   table.file = path.string();
+  check_input_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(table.file, "cannot open file");
   std::string line;

@@ -3,6 +3,7 @@
 // what was expected; the hvi command prints it as one line and exits 2.
 // Anything else that goes wrong is an internal failure (exit 1).
 #include <cstddef>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -30,6 +31,18 @@ class InputError : public std::runtime_error {
   InputError(const std::string& file, std::size_t line, const std::string& what)
       : InputError(file + ":" + std::to_string(line), what) {}
 };
+
+// An input must be a regular file: a directory, a device (/dev/zero) or a pipe
+// would be read for ever or not at all.
+inline void check_input_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) throw InputError(path.string(), "cannot open file");
+  if (std::filesystem::is_directory(status))
+    throw InputError(path.string(), "is a directory (expected a file)");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(path.string(), "is not a regular file (a device or a pipe)");
+}
 
 // A write that failed for a reason outside the user's input (a full disk, a
 // file-size limit): one line, exit 1, no file under its final name.

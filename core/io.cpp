@@ -27,17 +27,6 @@ namespace {
 // the slack absorbs the rounding of times printed with ~9 significant digits.
 constexpr double kUniformTolerance = 1e-3;
 
-// Ids name HDF5 datasets (/traces/<id>) and output files: no '/', no control
-// characters, not "." or "..", at most 256 bytes.
-void check_id(const std::string& id, const std::string& where) {
-  if (id.empty()) throw InputError(where, "empty id");
-  if (id.size() > 256) throw InputError(where, "an id longer than 256 characters");
-  if (id == "." || id == "..") throw InputError(where, "id '" + id + "' (expected a name)");
-  for (const char c : id)
-    if (c == '/' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-      throw InputError(where, "id '" + id + "' holds a '/' or a control character");
-}
-
 std::string format_double(double v) {
   return fmt::format("{:.10g}", v);
 }
@@ -87,6 +76,16 @@ std::string gauge_id(const std::string& trace_id) {
       return trace_id.substr(0, trace_id.size() - s.size());
   }
   return trace_id;
+}
+
+void check_id(const std::string& id, const std::string& where) {
+  if (id.empty()) throw InputError(where, "empty id");
+  if (id.size() > 256) throw InputError(where, "an id longer than 256 characters");
+  if (id == "." || id == "..") throw InputError(where, "id '" + id + "' (expected a name)");
+  for (const char c : id)
+    if (c == '/' || c == ',' || c == '"' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      throw InputError(
+          where, "id '" + one_line(id, 80) + "' holds a '/', ',', '\"' or a control character");
 }
 
 std::vector<Sensor> read_sensors(const fs::path& path) {
@@ -391,7 +390,7 @@ TraceSet read_gauges_layout(H5::H5File& h5, const std::string& file) {
 // The simulator's gauges.h5 (no /ids, a /sensors group) is read too.
 TraceSet read_traces_h5_in_process(const fs::path& path) {
   const std::string file = path.string();
-  if (!fs::exists(path)) throw InputError(file, "cannot open file");
+  check_input_file(path);
   H5::Exception::dontPrint();
   TraceSet set;
   try {
@@ -577,7 +576,7 @@ TraceSet read_traces_h5(const fs::path& path) {
 // attributes y_m, z_m.
 std::vector<Sensor> read_gauge_sensors_h5_in_process(const fs::path& path) {
   const std::string file = path.string();
-  if (!fs::exists(path)) throw InputError(file, "cannot open file");
+  check_input_file(path);
   H5::Exception::dontPrint();
   std::vector<Sensor> sensors;
   try {

@@ -43,6 +43,11 @@ void check_traces_match_sensors(const TraceSet& traces, const std::vector<Sensor
 std::vector<Arrival> read_arrivals(const std::filesystem::path& path);
 void write_arrivals(const std::filesystem::path& path, const std::vector<Arrival>& arrivals);
 
+// Ids name CSV columns, HDF5 datasets (/traces/<id>) and output files: not
+// empty, at most 256 bytes, not "." or "..", no '/', ',', '"' or control
+// character. An InputError for `where` otherwise.
+void check_id(const std::string& id, const std::string& where);
+
 // The gauge id of a trace id: "s1.top" -> "s1", "s1" -> "s1".
 std::string gauge_id(const std::string& trace_id);
 

@@ -4,6 +4,7 @@
 #include <map>
 #include <string>
 
+#include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include "core/data_path.hpp"
@@ -95,6 +96,21 @@ Material read_material_file(const std::filesystem::path& path) {
     if (!seen.count(k)) throw InputError(path.string(), "missing key '" + k + "'");
   if (m.max_yield_stress_pa < m.yield_stress_pa)
     throw InputError(path.string(), "max_yield_stress_pa must not be below yield_stress_pa");
+  // What no solid is (the densest element, osmium, is 22.6 t/m^3; the fastest
+  // bulk sound speed, diamond's, ~12 km/s): a slip of units, refused before a
+  // simulation steps at picoseconds.
+  auto within = [&](const char* key, double v, double lo, double hi, const char* unit) {
+    if (!(v >= lo && v <= hi))
+      throw InputError(path.string(), fmt::format("key '{}': {:g} {} is no solid's (expected "
+                                                  "{:g} to {:g})",
+                                                  key, v, unit, lo, hi));
+  };
+  within("density_kg_m3", m.density_kg_m3, 100.0, 25000.0, "kg/m^3");
+  within("bulk_sound_speed_m_s", m.bulk_sound_speed_m_s, 100.0, 20000.0, "m/s");
+  within("shear_modulus_pa", m.shear_modulus_pa, 1e5, 1e12, "Pa");
+  within("hugoniot_slope", m.hugoniot_slope, 0.1, 10.0, "");
+  if (!(m.melt_temperature_k > m.reference_temperature_k))
+    throw InputError(path.string(), "melt_temperature_k must be above reference_temperature_k");
   const double nu = m.poisson_ratio();
   if (!(nu > -1.0 && nu < 0.5))
     throw InputError(path.string(), "impossible elastic constants: Poisson ratio " +

@@ -99,6 +99,7 @@ toml::table parse_toml(const std::string& text, const std::string& file) {
 }
 
 toml::table parse_toml_file(const std::string& file) {
+  check_input_file(file);
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file, "cannot open file");
   std::stringstream ss;

@@ -13,7 +13,8 @@ target_compile_features(hvi_fuzz_readers PUBLIC cxx_std_20)
 target_compile_options(hvi_fuzz_readers PUBLIC ${hvi_fuzz_flags})
 target_include_directories(hvi_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(hvi_fuzz_readers PRIVATE
-                           HVI_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+                           HVI_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                           HVI_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hvi_fuzz_readers PUBLIC hvi_hdf5 hvi_opencv nlohmann_json::nlohmann_json
                       tomlplusplus::tomlplusplus fmt::fmt SQLite::SQLite3 PkgConfig::FLAC
                       pugixml::pugixml)

@@ -277,6 +277,11 @@ Summary locate(const std::vector<Sensor>& sensors, const std::vector<Arrival>& a
   if (!std::isfinite(opt.loss_scale) || !(opt.loss_scale > 0.0))
     throw InputError("--loss-scale", "must be positive");
 
+  if (sensors.size() > opt.max_sensors)
+    throw InputError(opt.sensors_where,
+                     fmt::format("{} sensors, more than the {} a location is bounded to (the work "
+                                 "grows as their square: 300 take ~5 s); give --force",
+                                 sensors.size(), opt.max_sensors));
   // Positions are metres: a layout spanning more than any spacecraft panel is
   // almost surely millimetres in a y_m column (an answer 329 m away otherwise).
   double span = 0.0;

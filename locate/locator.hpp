@@ -62,6 +62,9 @@ struct Options {
   std::size_t max_starts = 5;                   // image peaks tried by the refinement
   double auto_speed_min_m_s = 1000.0, auto_speed_max_m_s = 12000.0;
   int threads = 0;  // image threads, 0: OpenMP default
+  // Work bound: the screening refits every leave-one-out subset, so the time
+  // grows as the square of the sensors (300 take ~5 s on the EPYC, 2000 minutes).
+  std::size_t max_sensors = 256;
   // Names used in error messages (file names from the command line).
   std::string sensors_where = "sensors", arrivals_where = "arrivals";
 };

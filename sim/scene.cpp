@@ -14,6 +14,7 @@
 #include <toml++/toml.h>
 
 #include "core/error.hpp"
+#include "core/io.hpp"
 #include "core/toml_guard.hpp"
 
 namespace hvi::sim {
@@ -135,7 +136,10 @@ std::vector<Key> make_registry(Pending& pending) {
       number(&Scene::resolution, &ResolutionSpec::sph_region_z_m));
   add("resolution.fe_layers", Type::number, "an integer number of elements through the thickness",
       [](Scene& s, const Value& v) {
-        s.resolution.fe_layers = static_cast<int>(std::lround(std::get<double>(v)));
+        const double n = std::get<double>(v);
+        // Not a whole number in range: a value the check below refuses.
+        s.resolution.fe_layers =
+            n == std::floor(n) && std::abs(n) <= 1e6 ? static_cast<int>(n) : -1;
       });
 
   add("time.end_s", Type::number, "an end time > 0 in s", number(&Scene::time, &TimeSpec::end_s));
@@ -342,6 +346,7 @@ std::vector<Spec> read_points(const toml::node& node, const std::string& section
         if (!s || s->get().empty())
           throw InputError(where(v), full + ": expected a non-empty string");
         spec.id = s->get();
+        io::check_id(spec.id, where(v) + ": " + full);
       } else if (std::find(coords.begin(), coords.end(), name) != coords.end()) {
         const double x = number_of(v, where(v), full);
         if (name == "x_m") {
@@ -606,7 +611,7 @@ void resolve_and_validate(Scene& s, Context& ctx, const Pending& pending) {
     if (!ctx.has("resolution.fe_layers"))
       r.fe_layers = std::max(4, static_cast<int>(std::lround(t.thickness_m / r.fe_size_m)));
     check(r.fe_layers >= 1 && r.fe_layers <= 64, ctx, "resolution.fe_layers",
-          fmt::format("expected 1..64 elements through the thickness, got {}", r.fe_layers));
+          "expected a whole number of elements through the thickness, 1 to 64");
   }
 
   // Symmetry: a plane is a mirror of the problem only when the plate, the
@@ -635,8 +640,12 @@ void resolve_and_validate(Scene& s, Context& ctx, const Pending& pending) {
                           s.impact.z_m));
 
   // Physics parameters.
-  check(ph.viscosity_alpha >= 0.0, ctx, "physics.viscosity_alpha", "expected alpha >= 0");
-  check(ph.viscosity_beta >= 0.0, ctx, "physics.viscosity_beta", "expected beta >= 0");
+  // Monaghan's alpha ~ 1 and beta ~ 2 are the usual values; beyond 10 the
+  // viscosity is the flow, not a shock capture.
+  check(ph.viscosity_alpha >= 0.0 && ph.viscosity_alpha <= 10.0, ctx, "physics.viscosity_alpha",
+        "expected 0 <= alpha <= 10");
+  check(ph.viscosity_beta >= 0.0 && ph.viscosity_beta <= 10.0, ctx, "physics.viscosity_beta",
+        "expected 0 <= beta <= 10");
   check(ph.artificial_stress >= 0.0 && ph.artificial_stress < 1.0, ctx, "physics.artificial_stress",
         "expected epsilon in [0, 1)");
   check(ph.xsph_epsilon >= 0.0 && ph.xsph_epsilon <= 1.0, ctx, "physics.xsph_epsilon",
@@ -661,17 +670,29 @@ void resolve_and_validate(Scene& s, Context& ctx, const Pending& pending) {
   check(tm.gauge_rate_hz * tm.end_s <= 1e7, ctx, "time.gauge_rate_hz",
         fmt::format("{:g} Hz over {:g} s is {:.3g} samples a gauge; at most 1e7", tm.gauge_rate_hz,
                     tm.end_s, tm.gauge_rate_hz * tm.end_s));
+  // traces.csv must be a traces file hvi reads back: two samples at least.
+  check(tm.gauge_rate_hz * tm.end_s >= 2, ctx, "time.gauge_rate_hz",
+        fmt::format("{:g} Hz over {:g} s is {:.3g} samples a gauge; at least 2 are needed",
+                    tm.gauge_rate_hz, tm.end_s, tm.gauge_rate_hz * tm.end_s));
   check(tm.snapshot_interval_s >= 0.0, ctx, "time.snapshot_interval_s", "expected >= 0 s");
 
   // Force pulse.
   if (s.force.enabled) {
     auto& f = s.force;
-    check(f.amplitude_n > 0.0, ctx, "force.amplitude_n", "expected a peak force > 0 N");
+    // The far field is linear elastic: a point force far above a kN strains it
+    // beyond elasticity, and 1e300 N overflows.
+    check(f.amplitude_n > 0.0 && f.amplitude_n <= 1e6, ctx, "force.amplitude_n",
+          "expected a peak force in (0, 1e6] N");
     check(f.duration_s > 0.0, ctx, "force.duration_s", "expected a duration > 0 s");
     check(f.rise_s >= 0.0 && f.rise_s <= f.duration_s, ctx, "force.rise_s",
           "expected 0 <= rise_s <= duration_s");
     check(f.duration_s < tm.end_s, ctx, "force.duration_s", "the pulse must end before time.end_s");
   }
+
+  check(s.name.size() <= 256 &&
+            std::none_of(s.name.begin(), s.name.end(),
+                         [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }),
+        ctx, "name", "expected at most 256 characters and no control character");
 
   // Gauges: on the plate, unique ids across sensors and probes.
   std::set<std::string> ids;

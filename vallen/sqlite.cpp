@@ -1,5 +1,7 @@
 #include "vallen/sqlite.hpp"
 
+#include <fmt/format.h>
+
 #include <fstream>
 
 #include "core/error.hpp"
@@ -17,6 +19,7 @@ std::string message(sqlite3* db) {
 Database::Database(const std::filesystem::path& path, bool create) : file_(path.string()) {
   if (!create) {
     // sqlite3 opens anything and fails at the first query; say what the file is not.
+    check_input_file(path);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(file_, "cannot open file");
     char magic[16] = {};
@@ -123,10 +126,25 @@ void Statement::bind_null(int index) {
 bool Statement::is_null(int column) const {
   return sqlite3_column_type(stmt_, column) == SQLITE_NULL;
 }
+// SQLite converts text to 0 silently ('abc' as a time would be a hit at t = 0):
+// a number column holding text or a blob is bad input. NULL stays 0, as the
+// callers that allow it test is_null first.
+void Statement::expect_number(int column) const {
+  const int type = sqlite3_column_type(stmt_, column);
+  if (type == SQLITE_INTEGER || type == SQLITE_FLOAT || type == SQLITE_NULL) return;
+  const char* file = sqlite3_db_filename(sqlite3_db_handle(stmt_), "main");
+  const char* name = sqlite3_column_name(stmt_, column);
+  const char* table = sqlite3_column_table_name(stmt_, column);
+  throw InputError(file ? file : "database",
+                   fmt::format("column {} of {}: expected a number, got {}", name ? name : "?",
+                               table ? table : "a query", type == SQLITE_TEXT ? "text" : "a blob"));
+}
 std::int64_t Statement::integer(int column) const {
+  expect_number(column);
   return sqlite3_column_int64(stmt_, column);
 }
 double Statement::real(int column) const {
+  expect_number(column);
   return sqlite3_column_double(stmt_, column);
 }
 std::string Statement::text(int column) const {

@@ -52,6 +52,7 @@ class Statement {
   void bind_null(int index);
   bool is_null(int column) const;
   std::int64_t integer(int column) const;
+  void expect_number(int column) const;
   double real(int column) const;
   std::string text(int column) const;
   const unsigned char* blob(int column, std::size_t& bytes) const;

@@ -1,6 +1,7 @@
 // Sensor positions from a VisualAE setup file (.vaex, XML).
 #include <pugixml.hpp>
 
+#include <charconv>
 #include <cmath>
 #include <map>
 
@@ -11,8 +12,29 @@
 
 namespace hvi::vallen {
 
+namespace {
+
+// pugixml reads "abc" as 0 and "0,15" as 0: a position must be one whole number.
+double strict_number(const char* text) {
+  const std::string s(text);
+  double v = NAN;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  return ec == std::errc() && end == s.data() + s.size() && !s.empty() ? v : NAN;
+}
+
+int strict_channel(const char* text) {
+  const std::string s(text);
+  int c = -1;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), c);
+  return ec == std::errc() && end == s.data() + s.size() && !s.empty() && c >= 0 && c <= 65535 ? c
+                                                                                               : -1;
+}
+
+}  // namespace
+
 std::vector<Sensor> read_vaex_sensors(const std::filesystem::path& path) {
   const std::string file = path.string();
+  check_input_file(path);
   pugi::xml_document doc;
   const pugi::xml_parse_result parsed = doc.load_file(path.c_str());
   if (parsed.status == pugi::status_file_not_found || parsed.status == pugi::status_io_error)
@@ -28,8 +50,8 @@ std::vector<Sensor> read_vaex_sensors(const std::filesystem::path& path) {
       const auto chan = pos.attribute("Chan"), x = pos.attribute("X"), y = pos.attribute("Y");
       const std::string where = fmt::format("{}: ChannelPos at byte {}", file, pos.offset_debug());
       if (!chan || !x || !y) throw InputError(where, "needs Chan, X and Y attributes");
-      const int c = chan.as_int(-1);
-      const double xm = x.as_double(NAN), ym = y.as_double(NAN);
+      const int c = strict_channel(chan.value());
+      const double xm = strict_number(x.value()), ym = strict_number(y.value());
       if (c < 0 || !std::isfinite(xm) || !std::isfinite(ym))
         throw InputError(where, "Chan must be a channel number and X, Y finite numbers (m)");
       if (seen[c]) throw InputError(where, fmt::format("channel {} placed twice", c));

@@ -25,6 +25,11 @@ double time_base(const sql::Database& db, const std::string& table) {
   const auto [p, ec] = std::from_chars(text->data(), text->data() + text->size(), v);
   if (ec != std::errc() || p != text->data() + text->size() || !(v > 0.0) || !std::isfinite(v))
     throw InputError(db.file(), table + ": TimeBase '" + *text + "' is not a positive number");
+  // Ticks a second (Vallen's: 1e7): 1e300 would put every hit at 0, 1e-300 at 1e307 s.
+  if (!(v >= 1e3 && v <= 1e12))
+    throw InputError(db.file(), table + ": TimeBase '" + *text +
+                                    "' is not a clock rate "
+                                    "(expected 1e3 to 1e12 ticks a second)");
   return v;
 }
 

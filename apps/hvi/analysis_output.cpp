@@ -41,9 +41,15 @@ nlohmann::json write_analysis(const TraceSet& traces, const AnalysisRequest& req
       throw InputError("--thickness",
                        "a thin plate is at most 0.1 m thick (the value is in "
                        "metres: 0.002 for 2 mm)");
+    if (request.thickness_m < 1e-4)
+      throw InputError("--thickness",
+                       "a plate for Lamb waves is at least 0.1 mm thick (the "
+                       "value is in metres: 0.002 for 2 mm)");
     const Material m = load_material(*request.material);
     dsp::DispersionOptions d;
     d.f_max_hz = std::min(2e6, 0.5 / traces.dt_s);
+    // A slowly sampled record (1 kHz: f_max 500 Hz) still gets its curves.
+    d.f_min_hz = std::min(d.f_min_hz, d.f_max_hz / 100.0);
     d.n_freq = 400;
     curves = dsp::rayleigh_lamb(
         {m.longitudinal_speed_m_s(), m.shear_speed_m_s(), request.thickness_m}, d);

@@ -34,6 +34,12 @@ struct DispersionArgs {
 // 0.8 s, 500 points to 200 MHz mm 5.8 s, 1e5 points 1.9 s; beyond these a run
 // goes on for minutes (root brackets grow with f d) unless --force says so.
 constexpr double kMaxFd_hz_m = 1e5;  // 100 MHz mm
+// The mode count grows with f d / cT: the bound above is 32 shear
+// half-wavelengths across Al 2024 (cT 3100 m/s); a softer shear speed reaches
+// it at a lower f d (cT = 10 m/s ran for ever).
+constexpr double kMaxFdOverCt = kMaxFd_hz_m / 3100.0;
+// Below 0.1 Hz mm the lowest roots are degenerate in double precision.
+constexpr double kMinFd_hz_m = 1e-4;
 constexpr std::size_t kMaxPoints = 200'000;
 
 }  // namespace
@@ -107,8 +113,15 @@ Runner add_dispersion(CLI::App& app) {
                                    "modes and would run for minutes; at most {:g} MHz mm "
                                    "without --force",
                                    args->f_max_hz * plate.thickness_m * 1e-3, kMaxFd_hz_m * 1e-3));
+    if (args->f_min_hz * plate.thickness_m < kMinFd_hz_m)
+      throw InputError("--fmin",
+                       fmt::format("f_min x thickness = {:.3g} Hz mm; the roots are "
+                                   "degenerate below {:g} Hz mm (raise --fmin)",
+                                   args->f_min_hz * plate.thickness_m * 1e3, kMinFd_hz_m * 1e3));
     if (cl->count() > 0 && !(args->cl_m_s <= 1e5 && args->ct_m_s <= 1e5))
       throw InputError("--cl/--ct", "bulk speeds of a solid are below 1e5 m/s (diamond: 18000)");
+    if (cl->count() > 0 && !(args->ct_m_s >= args->cl_m_s / 100.0))
+      throw InputError("--ct", "below --cl / 100 (a Poisson ratio above 0.49995): no solid");
     if (cl->count() > 0) {
       try {
         dsp::validate_plate(plate);
@@ -119,6 +132,13 @@ Runner add_dispersion(CLI::App& app) {
                          what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
       }
     }
+    if (!args->force && args->f_max_hz * plate.thickness_m / plate.ct_m_s > kMaxFdOverCt)
+      throw InputError(
+          cl->count() > 0 ? "--ct" : "--material",
+          fmt::format("f_max x thickness / cT = {:.3g} shear half-wavelengths has "
+                      "hundreds of modes and would run for minutes; at most {:.3g} "
+                      "without --force",
+                      args->f_max_hz * plate.thickness_m / plate.ct_m_s, kMaxFdOverCt));
     dsp::DispersionOptions options;
     options.f_min_hz = args->f_min_hz;
     options.f_max_hz = args->f_max_hz;

@@ -64,8 +64,8 @@ int run_events(const EventsArgs& a) {
     if (!(*opt.speed_m_s >= 10.0 && *opt.speed_m_s <= 1e5))
       throw InputError("--speed", "expected a speed in m/s between 10 and 100000, or 'auto'");
   }
-  if (!std::isfinite(a.sigma_t) || !(a.sigma_t > 0.0) || a.sigma_t > 1e-3)
-    throw InputError("--sigma-t", "must be in (0, 1e-3] s");
+  if (!std::isfinite(a.sigma_t) || !(a.sigma_t >= 1e-12) || a.sigma_t > 1e-3)
+    throw InputError("--sigma-t", "must be in [1e-12, 1e-3] s");
   opt.uncertainty.sigma_full_quality_s = a.sigma_t;
   opt.uncertainty.sigma_max_s = std::max(opt.uncertainty.sigma_max_s, a.sigma_t);
   opt.sensors_where = sensors_path;

@@ -3,6 +3,7 @@
 // screening. Writes DIR/location.json, DIR/image.png and, from traces,
 // DIR/arrivals.csv. The physics lives in locate/; this file only wires it.
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -39,12 +40,17 @@ struct LocateArgs {
   bool no_screen = false;
   std::optional<double> true_y, true_z;
   int threads = 0;
+  bool force = false;
 };
 
 locate::Region parse_region(const std::string& text) {
   const std::vector<double> v = parse_list(text, "--region", 4);
   if (!(v[1] > v[0]) || !(v[3] > v[2]))
     throw InputError("--region", "needs YMIN < YMAX and ZMIN < ZMAX");
+  // Like the sensors' span: a plate is metres, not kilometres (mm typed as m?).
+  if (v[1] - v[0] > 20.0 || v[3] - v[2] > 20.0 || std::abs(v[0]) > 100.0 ||
+      std::abs(v[1]) > 100.0 || std::abs(v[2]) > 100.0 || std::abs(v[3]) > 100.0)
+    throw InputError("--region", "spans more than a plate's 20 m (the values are in metres)");
   return {v[0], v[1], v[2], v[3]};
 }
 
@@ -70,7 +76,8 @@ Runner add_locate(CLI::App& app) {
   cmd->add_option("--region", a->region,
                   "image region YMIN,YMAX,ZMIN,ZMAX in m (default: the sensors' bounding box "
                   "enlarged by 20% on every side)");
-  cmd->add_option("--pixel", a->pixel, "pixel size in m (default: the region's longer side / 500)");
+  auto* pixel = cmd->add_option("--pixel", a->pixel,
+                                "pixel size in m (default: the region's longer side / 500)");
   cmd->add_option("--fusion", a->fusion, "sum (paper) or product (consensus)")
       ->capture_default_str();
   cmd->add_option("--sigma-t", a->sigma_t,
@@ -82,14 +89,17 @@ Runner add_locate(CLI::App& app) {
                   "shock-speed profile CSV (r_m,speed_m_s) for the HVI-influenced area (Eq. 18); "
                   "off by default");
   cmd->add_flag("--no-screen", a->no_screen, "do not reject outlier sensors");
-  cmd->add_option("--true-y", a->true_y, "true impact y in m (drawn on the image)");
-  cmd->add_option("--true-z", a->true_z, "true impact z in m (drawn on the image)");
+  cmd->add_option("--true-y", a->true_y, "true impact y in m (drawn on the image)")
+      ->check(finite_number());
+  cmd->add_option("--true-z", a->true_z, "true impact z in m (drawn on the image)")
+      ->check(finite_number());
   cmd->add_option("--threads", a->threads, "image threads (0: all)")
       ->capture_default_str()
       ->check(thread_count());
   cmd->add_option("--out", a->out, "output directory")->required();
+  cmd->add_flag("--force", a->force, "locate with more than 256 sensors");
 
-  return [a] {
+  return [a, pixel] {
     if (a->arrivals.empty() == a->traces.empty())
       throw InputError("hvi locate", "give exactly one of --arrivals or --traces");
     if (a->true_y.has_value() != a->true_z.has_value())
@@ -97,7 +107,11 @@ Runner add_locate(CLI::App& app) {
     locate::Options opt;
     if (a->speed != "auto") opt.speed_m_s = parse_number(a->speed, "--speed");
     if (!a->region.empty()) opt.region = parse_region(a->region);
-    if (a->pixel != 0.0) opt.pixel_m = a->pixel;
+    if (pixel->count() > 0) {
+      if (!(a->pixel > 0.0) || !(a->pixel <= 1.0))
+        throw InputError("--pixel", "expected a pixel size in (0, 1] m");
+      opt.pixel_m = a->pixel;
+    }
     if (a->fusion == "sum")
       opt.fusion = locate::Fusion::sum;
     else if (a->fusion == "product")
@@ -112,12 +126,14 @@ Runner add_locate(CLI::App& app) {
       opt.loss = locate::Loss::none;
     else
       throw InputError("--loss", "expected huber, cauchy or none, got '" + a->loss + "'");
-    if (!std::isfinite(a->sigma_t) || !(a->sigma_t > 0.0) || a->sigma_t > 1e-3)
-      throw InputError("--sigma-t", "must be in (0, 1e-3] s");
+    // Below a picosecond no pick is timed, and chi2 overflows.
+    if (!std::isfinite(a->sigma_t) || !(a->sigma_t >= 1e-12) || a->sigma_t > 1e-3)
+      throw InputError("--sigma-t", "must be in [1e-12, 1e-3] s");
     opt.uncertainty.sigma_full_quality_s = a->sigma_t;
     opt.uncertainty.sigma_max_s = std::max(opt.uncertainty.sigma_max_s, a->sigma_t);
     if (!a->near_field.empty()) opt.near_field = locate::read_shock_speed_profile(a->near_field);
     opt.screening.reject_outliers = !a->no_screen;
+    if (a->force) opt.max_sensors = std::numeric_limits<std::size_t>::max();
     opt.threads = a->threads;
 
     std::string sensors_path;

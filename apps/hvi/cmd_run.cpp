@@ -45,6 +45,12 @@ int run_pipeline(const RunArgs& a) {
   const sim::Scene scene = sim::load_scene(a.scene, a.overrides);
   if (!a.force) sim::check_work(scene, a.scene);
   // What would only fail after the simulation fails now.
+  if (scene.time.gauge_rate_hz * scene.time.end_s < 16)
+    throw InputError(a.scene, fmt::format("time.gauge_rate_hz: {:g} Hz over {:g} s is {:.3g} "
+                                          "samples a gauge; `hvi run` needs at least 16 to "
+                                          "pick and analyse them",
+                                          scene.time.gauge_rate_hz, scene.time.end_s,
+                                          scene.time.gauge_rate_hz * scene.time.end_s));
   if (scene.sensors.size() < 3)
     throw InputError(a.scene, fmt::format("{} sensor(s): `hvi run` locates the impact and needs at "
                                           "least 3 (`hvi simulate` runs without)",

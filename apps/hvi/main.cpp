@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   FLAGS_logtostderr = true;
   google::InitGoogleLogging(argv[0]);
   CLI::App app{"hvi: hypervelocity impact simulation, wave analysis and impact location"};
+  app.set_version_flag("--version", std::string("hvi ") + HVI_VERSION);
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, hvi::app::Runner>> commands;
   auto add = [&](hvi::app::Runner (*make)(CLI::App&)) {
@@ -43,6 +44,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     fmt::print(stderr, "hvi: error: {}\n", e.what());

@@ -1,6 +1,7 @@
 // Bad input of the kinds users hit (issue 10): each exits 2 within seconds
 // with one line naming the option or file, and writes nothing.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -269,6 +270,65 @@ TEST_F(BadInput, ATakenSummaryNameIsRefusedBeforeSimulating) {
   expect_bad_input("simulate " + data("scenes/pencil-lead-break.toml") + " --out " + out.string(),
                    "summary.json: is a directory");
   EXPECT_FALSE(fs::exists(out / "gauges.h5"));
+}
+
+}  // namespace
+
+namespace {
+
+// A second round of broken inputs (a review that tried ~1200): each was a
+// hang, an exit 1, an exit 0 on garbage, or valid input refused.
+TEST_F(BadInput, SecondRoundOfBrokenInputs) {
+  const std::string traces = data("traces/default-run/traces.csv");
+  const std::string d = (dir_ / "d.csv").string();
+  // Hang: a shear speed that multiplies the Lamb modes.
+  expect_bad_input("dispersion --cl 6531 --ct 10 --thickness 0.002 --out " + d, "--ct");
+  // Exit 1: degenerate roots, an empty or impossible output name.
+  expect_bad_input("dispersion --material al2024 --thickness 1e-9 --out " + d, "--fmin");
+  expect_bad_input("pick " + traces + " --out ''", "--out: an empty file name");
+  expect_bad_input("convert " + traces + " --out " + (dir_ / "none" / "x.h5").string(),
+                   "does not exist");
+  // A device or a pipe: read for ever, or replaced by a regular file.
+  expect_bad_input("convert /dev/zero --out " + (dir_ / "c.csv").string(), "not a regular file");
+  ASSERT_EQ(::mkfifo((dir_ / "fifo").c_str(), 0600), 0);
+  expect_bad_input("pick " + traces + " --out " + (dir_ / "fifo").string(), "not a regular file");
+  EXPECT_FALSE(fs::is_regular_file(dir_ / "fifo"));
+  // Exit 0 on garbage: options without a range, ids hvi cannot read back.
+  expect_bad_input(locate(sensors_, arrivals_, "--region -1e300,1e300,-1,1"), "--region");
+  expect_bad_input(locate(sensors_, arrivals_, "--sigma-t 1e-300"), "--sigma-t");
+  expect_bad_input(locate(sensors_, arrivals_, "--true-y nan --true-z 0"), "--true-y");
+  expect_bad_input(locate(sensors_, arrivals_, "--pixel 0"), "--pixel");
+  expect_bad_input("pick " + traces + " --method sta-lta --sta 0 --out " + d, "--sta");
+  const std::string scene = data("scenes/pencil-lead-break.toml");
+  expect_bad_input("simulate " + scene + " --set 'sensors=[{id=\"a,b\",y_m=0.1,z_m=0}]' --out " +
+                       (dir_ / "s").string(),
+                   "holds a '/', ','");
+  expect_bad_input(
+      "simulate " + scene + " --set resolution.fe_layers=1.5 --out " + (dir_ / "s").string(),
+      "whole number");
+  expect_bad_input(
+      "simulate " + scene + " --set force.amplitude_n=1e300 --out " + (dir_ / "s").string(),
+      "force.amplitude_n");
+  std::string vaex;
+  {
+    std::ifstream in(data("recordings/vallen-steel-plate/sample.vaex"));
+    vaex.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto at = vaex.find("X=\"", vaex.find("<ChannelPos"));
+  ASSERT_NE(at, std::string::npos);
+  vaex.replace(at, 3, "X=\"abc");
+  expect_bad_input("locate --sensors " + write("bad.vaex", vaex) + " --arrivals " + arrivals_ +
+                       " --speed 5000 --out " + (dir_ / "o").string(),
+                   "X, Y finite numbers");
+  // Valid input refused: a 1 kHz record gets its dispersion curves.
+  std::string slow = "time_s,a\n";
+  for (int k = 0; k < 64; ++k) slow += std::to_string(k * 1e-3) + "," + (k == 9 ? "1" : "0") + "\n";
+  EXPECT_EQ(hvi::test::run("analyze " + write("slow.csv", slow) +
+                           " --material al2024 --thickness 0.002 --no-scalograms --out " +
+                           (dir_ / "an").string())
+                .code,
+            0);
+  EXPECT_EQ(hvi::test::run("--version").code, 0);
 }
 
 }  // namespace

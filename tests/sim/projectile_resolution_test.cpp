@@ -16,7 +16,7 @@ namespace {
 hvi::sim::SimulationSummary first_steps(const std::string& diameter_m) {
   const auto scene = hvi::sim::load_scene(
       std::filesystem::path(HVI_DATA_DIR) / "scenes" / "default.toml",
-      {"projectile.diameter_m=" + diameter_m, "time.end_s=1e-7", "physics.far_field=\"none\""});
+      {"projectile.diameter_m=" + diameter_m, "time.end_s=2e-7", "physics.far_field=\"none\""});
   hvi::sim::SimulateOptions o;
   o.progress = false;
   o.threads = 1;
