@@ -257,6 +257,20 @@ const char* fusion_name(Fusion f) {
 
 }  // namespace
 
+double check_sensor_span(const std::vector<Sensor>& sensors, const std::string& where) {
+  double span = 0.0;
+  for (std::size_t i = 0; i < sensors.size(); ++i)
+    for (std::size_t j = i + 1; j < sensors.size(); ++j)
+      span = std::max(span,
+                      std::hypot(sensors[i].y_m - sensors[j].y_m, sensors[i].z_m - sensors[j].z_m));
+  if (span > kMaxSensorSpan_m)
+    throw InputError(where, fmt::format("the sensors span {:.4g} m, more than a plate's {:g} m: "
+                                        "y_m and z_m are metres (were they written in "
+                                        "millimetres?)",
+                                        span, kMaxSensorSpan_m));
+  return span;
+}
+
 Summary locate(const std::vector<Sensor>& sensors, const std::vector<Arrival>& arrivals,
                const Options& opt) {
   const auto t_total = clock_type::now();
@@ -282,18 +296,7 @@ Summary locate(const std::vector<Sensor>& sensors, const std::vector<Arrival>& a
                      fmt::format("{} sensors, more than the {} a location is bounded to (the work "
                                  "grows as their square: 300 take ~5 s); give --force",
                                  sensors.size(), opt.max_sensors));
-  // Positions are metres: a layout spanning more than any spacecraft panel is
-  // almost surely millimetres in a y_m column (an answer 329 m away otherwise).
-  double span = 0.0;
-  for (std::size_t i = 0; i < sensors.size(); ++i)
-    for (std::size_t j = i + 1; j < sensors.size(); ++j)
-      span = std::max(span,
-                      std::hypot(sensors[i].y_m - sensors[j].y_m, sensors[i].z_m - sensors[j].z_m));
-  if (span > kMaxSensorSpan_m)
-    throw InputError(opt.sensors_where,
-                     fmt::format("the sensors span {:.4g} m, more than a plate's {:g} m: y_m and "
-                                 "z_m are metres (were they written in millimetres?)",
-                                 span, kMaxSensorSpan_m));
+  const double span = check_sensor_span(sensors, opt.sensors_where);
   JoinResult joined =
       join_observations(sensors, arrivals, opt.uncertainty, opt.sensors_where, opt.arrivals_where);
   for (const auto& id : joined.dead) {

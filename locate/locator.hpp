@@ -69,6 +69,11 @@ struct Options {
   std::string sensors_where = "sensors", arrivals_where = "arrivals";
 };
 
+// Positions are metres: a layout spanning more than any spacecraft panel
+// (20 m) is almost surely millimetres in a y_m column. An InputError for
+// `where` then; locate() checks it first. Returns the span (m).
+double check_sensor_span(const std::vector<Sensor>& sensors, const std::string& where);
+
 struct Candidate {
   double y_m = 0.0, z_m = 0.0, t0_s = 0.0, speed_m_s = 0.0, rms_residual_s = 0.0;
 };

@@ -58,6 +58,7 @@ int run_events(const EventsArgs& a) {
     throw InputError(a.file, "expected a Vallen .pridb (hits) or .tradb (transient records)");
   std::string sensors_path;
   const std::vector<Sensor> sensors = sensors_for(a.sensors, a.file, "--sensors", &sensors_path);
+  locate::check_sensor_span(sensors, sensors_path);  // the layout, before any event
   locate::Options opt;
   if (a.speed != "auto") {
     opt.speed_m_s = parse_number(a.speed, "--speed");

@@ -39,6 +39,17 @@ int main(int argc, char** argv) {
   add(hvi::app::add_run);
   add(hvi::app::add_convert);
   add(hvi::app::add_events);
+  // An empty value ("--region ''") would read as "not given": refuse it.
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--", 0) != 0) continue;
+    const auto eq = arg.find('=');
+    if ((eq != std::string::npos && eq + 1 == arg.size()) ||
+        (eq == std::string::npos && i + 1 < argc && argv[i + 1][0] == '\0')) {
+      fmt::print(stderr, "hvi: error: {}: an empty value\n", arg.substr(0, eq));
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

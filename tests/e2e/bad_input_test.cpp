@@ -285,7 +285,7 @@ TEST_F(BadInput, SecondRoundOfBrokenInputs) {
   expect_bad_input("dispersion --cl 6531 --ct 10 --thickness 0.002 --out " + d, "--ct");
   // Exit 1: degenerate roots, an empty or impossible output name.
   expect_bad_input("dispersion --material al2024 --thickness 1e-9 --out " + d, "--fmin");
-  expect_bad_input("pick " + traces + " --out ''", "--out: an empty file name");
+  expect_bad_input("pick " + traces + " --out ''", "--out: an empty value");
   expect_bad_input("convert " + traces + " --out " + (dir_ / "none" / "x.h5").string(),
                    "does not exist");
   // A device or a pipe: read for ever, or replaced by a regular file.
@@ -298,6 +298,11 @@ TEST_F(BadInput, SecondRoundOfBrokenInputs) {
   expect_bad_input(locate(sensors_, arrivals_, "--sigma-t 1e-300"), "--sigma-t");
   expect_bad_input(locate(sensors_, arrivals_, "--true-y nan --true-z 0"), "--true-y");
   expect_bad_input(locate(sensors_, arrivals_, "--pixel 0"), "--pixel");
+  expect_bad_input(locate(sensors_, arrivals_, "--region ''"), "--region: an empty value");
+  expect_bad_input("events " + data("recordings/vallen-steel-plate/sample.pridb") + " --sensors " +
+                       write("far.csv", "id,y_m,z_m\nch1,0,0\nch2,60,0.6\nch3,0,0.5\n") +
+                       " --speed 5000 --out " + (dir_ / "ev").string(),
+                   "the sensors span 60 m");
   expect_bad_input("pick " + traces + " --method sta-lta --sta 0 --out " + d, "--sta");
   const std::string scene = data("scenes/pencil-lead-break.toml");
   expect_bad_input("simulate " + scene + " --set 'sensors=[{id=\"a,b\",y_m=0.1,z_m=0}]' --out " +
