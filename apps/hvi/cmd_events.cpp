@@ -34,7 +34,12 @@ struct EventsArgs {
   std::string file, sensors, tradb, speed, out;
   PickFlags pick;
   double sigma_t = 0.1e-6;
+  bool force = false;
 };
+
+// Each event is one location (tens of ms, more with waveforms to pick): a
+// test of more events than this runs for minutes.
+constexpr std::size_t kMaxEvents = 5000;
 
 struct Event {
   int number = 0;
@@ -120,6 +125,10 @@ int run_events(const EventsArgs& a) {
   const double slowest = opt.speed_m_s ? *opt.speed_m_s : opt.auto_speed_min_m_s;
   const double window = locate::max_sensor_distance_m(sensors) / slowest;
   const auto groups = locate::group_hits(times, window);
+  if (!a.force && groups.size() > kMaxEvents)
+    throw InputError(a.file, fmt::format("{} events, more than the {} located without --force "
+                                         "(each is a location: this would run for minutes)",
+                                         groups.size(), kMaxEvents));
   const std::size_t needed = opt.speed_m_s ? 3 : 4;
 
   std::vector<Event> events;
@@ -252,6 +261,7 @@ Runner add_events(CLI::App& app) {
       ->capture_default_str();
   add_pick_flags(cmd, a->pick);
   cmd->add_option("--out", a->out, "output directory")->required();
+  cmd->add_flag("--force", a->force, "locate more than 5000 events");
   return [a] { return run_events(*a); };
 }
 

@@ -97,6 +97,18 @@ TEST_F(Cli, EventsGroupsHitsOfTwoBreaks) {
     EXPECT_NEAR(hvi::io::parse_number(t, t.rows[e], 3), src[e][1], 1e-3);
   }
   EXPECT_EQ(read_json(out / "events.json")["events"][0]["repeated_hits_dropped"], 1);
+
+  // A test of more events than a few minutes locate is refused up front.
+  std::vector<hvi::vallen::Hit> many;
+  for (int e = 0; e < 5001; ++e)
+    for (int c = 0; c < 4; ++c)
+      many.push_back({0, 1.0 + 0.05 * e + 1e-5 * c, c + 1, 0, 0.01, 1e-4});
+  const std::string big = (dir_ / "many.pridb").string();
+  hvi::vallen::write_pridb(big, many);
+  const auto refused = run("events " + big + " --sensors " + sensors + " --speed 5000 --out " +
+                           (dir_ / "m").string());
+  EXPECT_EQ(refused.code, 2) << refused.err;
+  EXPECT_NE(refused.err.find("5001 events, more than the 5000"), std::string::npos) << refused.err;
 }
 
 TEST_F(Cli, ConvertsTheBearingFileAndAnalyzesIt) {
