@@ -78,10 +78,9 @@ class DeferredSignals {
 
 // A process killed outright (SIGKILL, power loss) leaves "<name>.tmp-<pid>";
 // the next write of <name> removes those whose process is gone.
-void remove_stale_temporaries(const fs::path& path) {
+void remove_stale_temporaries(const fs::path& path, const fs::path& dir) {
   std::error_code ec;
   const std::string prefix = path.filename().string() + ".tmp-";
-  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
     if (name.rfind(prefix, 0) != 0) continue;
@@ -101,15 +100,16 @@ void write_atomically(const fs::path& path, const std::function<void(const fs::p
   tmp += ".tmp-" + std::to_string(::getpid());
   std::error_code ec;
   if (path.empty()) throw InputError("--out", "an empty file name");
-  if (fs::is_directory(path, ec))
+  const fs::file_status status = fs::status(path, ec);
+  if (fs::is_directory(status))
     throw InputError(path.string(), "is a directory (expected the name of a file to write)");
   // A device or a pipe would be replaced by the rename (/dev/null a regular file).
-  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+  if (fs::exists(status) && !fs::is_regular_file(status))
     throw InputError(path.string(), "is not a regular file (a device or a pipe): hvi writes files");
   const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
   if (!fs::is_directory(parent, ec))
     throw InputError(path.string(), "its directory " + parent.string() + " does not exist");
-  remove_stale_temporaries(path);
+  remove_stale_temporaries(path, parent);
   const DeferredSignals hold;
   try {
     write(tmp);

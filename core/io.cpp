@@ -88,6 +88,15 @@ void check_id(const std::string& id, const std::string& where) {
           where, "id '" + one_line(id, 80) + "' holds a '/', ',', '\"' or a control character");
 }
 
+namespace {
+// Two sensors closer than a nanometre are one sensor given twice.
+void check_apart(const std::vector<Sensor>& placed, const Sensor& s, const std::string& where) {
+  for (const auto& other : placed)
+    if (std::hypot(other.y_m - s.y_m, other.z_m - s.z_m) < 1e-9)
+      throw InputError(where, "sensor '" + s.id + "' coincides with sensor '" + other.id + "'");
+}
+}  // namespace
+
 std::vector<Sensor> read_sensors(const fs::path& path) {
   const CsvTable table = read_csv(path);
   expect_header(table, {"id", "y_m", "z_m"});
@@ -99,9 +108,7 @@ std::vector<Sensor> read_sensors(const fs::path& path) {
     const std::string where = table.file + ":" + std::to_string(row.line);
     check_id(s.id, where);
     if (!ids.insert(s.id).second) throw InputError(where, "duplicate sensor id '" + s.id + "'");
-    for (const auto& other : sensors)
-      if (std::hypot(other.y_m - s.y_m, other.z_m - s.z_m) < 1e-9)
-        throw InputError(where, "sensor '" + s.id + "' coincides with sensor '" + other.id + "'");
+    check_apart(sensors, s, where);
     sensors.push_back(std::move(s));
   }
   return sensors;
@@ -595,9 +602,7 @@ std::vector<Sensor> read_gauge_sensors_h5_in_process(const fs::path& path) {
       H5::Group g = group.openGroup(id);
       Sensor s{id, read_number_attribute(g, "y_m", file, where),
                read_number_attribute(g, "z_m", file, where)};
-      for (const auto& other : sensors)
-        if (std::hypot(other.y_m - s.y_m, other.z_m - s.z_m) < 1e-9)
-          throw InputError(file, where + ": coincides with sensor '" + other.id + "'");
+      check_apart(sensors, s, file + ": " + where);
       sensors.push_back(std::move(s));
     }
   } catch (const H5::Exception& e) {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "locate/events.hpp"
 
 namespace hvi::locate {
 
@@ -258,11 +259,7 @@ const char* fusion_name(Fusion f) {
 }  // namespace
 
 double check_sensor_span(const std::vector<Sensor>& sensors, const std::string& where) {
-  double span = 0.0;
-  for (std::size_t i = 0; i < sensors.size(); ++i)
-    for (std::size_t j = i + 1; j < sensors.size(); ++j)
-      span = std::max(span,
-                      std::hypot(sensors[i].y_m - sensors[j].y_m, sensors[i].z_m - sensors[j].z_m));
+  const double span = max_sensor_distance_m(sensors);
   if (span > kMaxSensorSpan_m)
     throw InputError(where, fmt::format("the sensors span {:.4g} m, more than a plate's {:g} m: "
                                         "y_m and z_m are metres (were they written in "

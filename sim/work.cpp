@@ -38,6 +38,11 @@ WorkEstimate estimate_work(const Scene& s) {
   return w;
 }
 
+std::string describe(const WorkBounds& b) {
+  return fmt::format("{:g} particles, {:g} elements, {:g} particle-steps, {:g} element-steps",
+                     b.particles, b.elements, b.particle_steps, b.element_steps);
+}
+
 void check_work(const Scene& s, const std::string& scene_file, const WorkBounds& b) {
   const WorkEstimate w = estimate_work(s);
   const std::string at = scene_file.empty() ? std::string() : scene_file + ": ";

@@ -36,6 +36,9 @@ struct WorkBounds {
   double element_steps = 5e11;
 };
 
+// "2e+07 particles or elements, ..." for help texts and messages.
+std::string describe(const WorkBounds& bounds);
+
 WorkEstimate estimate_work(const Scene& scene);
 
 // Throws InputError naming the scene file and the key that drives the excess

@@ -70,8 +70,6 @@ int run_events(const EventsArgs& a) {
     if (!(*opt.speed_m_s >= 10.0 && *opt.speed_m_s <= 1e5))
       throw InputError("--speed", "expected a speed in m/s between 10 and 100000, or 'auto'");
   }
-  if (!std::isfinite(a.sigma_t) || !(a.sigma_t >= 1e-12) || a.sigma_t > 1e-3)
-    throw InputError("--sigma-t", "must be in [1e-12, 1e-3] s");
   opt.uncertainty.sigma_full_quality_s = a.sigma_t;
   opt.uncertainty.sigma_max_s = std::max(opt.uncertainty.sigma_max_s, a.sigma_t);
   opt.sensors_where = sensors_path;
@@ -258,7 +256,8 @@ Runner add_events(CLI::App& app) {
   cmd->add_option("--speed", a->speed, "plate speed in m/s, or 'auto' to fit it per event")
       ->required();
   cmd->add_option("--sigma-t", a->sigma_t, "arrival standard deviation of a quality-1 pick (s)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(arrival_sigma());
   add_pick_flags(cmd, a->pick);
   cmd->add_option("--out", a->out, "output directory")->required();
   cmd->add_flag("--force", a->force, "locate more than 5000 events");

@@ -76,13 +76,14 @@ Runner add_locate(CLI::App& app) {
   cmd->add_option("--region", a->region,
                   "image region YMIN,YMAX,ZMIN,ZMAX in m (default: the sensors' bounding box "
                   "enlarged by 20% on every side)");
-  auto* pixel = cmd->add_option("--pixel", a->pixel,
-                                "pixel size in m (default: the region's longer side / 500)");
+  cmd->add_option("--pixel", a->pixel, "pixel size in m (default: the region's longer side / 500)")
+      ->check(number_in(0.0, 1.0, true));
   cmd->add_option("--fusion", a->fusion, "sum (paper) or product (consensus)")
       ->capture_default_str();
   cmd->add_option("--sigma-t", a->sigma_t,
                   "arrival standard deviation in s of a quality-1 pick (sigma = this / quality)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(arrival_sigma());
   cmd->add_option("--loss", a->loss, "robust loss: huber, cauchy or none (scale 3 sigma)")
       ->capture_default_str();
   cmd->add_option("--near-field", a->near_field,
@@ -99,7 +100,7 @@ Runner add_locate(CLI::App& app) {
   cmd->add_option("--out", a->out, "output directory")->required();
   cmd->add_flag("--force", a->force, "locate with more than 256 sensors");
 
-  return [a, pixel] {
+  return [a] {
     if (a->arrivals.empty() == a->traces.empty())
       throw InputError("hvi locate", "give exactly one of --arrivals or --traces");
     if (a->true_y.has_value() != a->true_z.has_value())
@@ -107,11 +108,7 @@ Runner add_locate(CLI::App& app) {
     locate::Options opt;
     if (a->speed != "auto") opt.speed_m_s = parse_number(a->speed, "--speed");
     if (!a->region.empty()) opt.region = parse_region(a->region);
-    if (pixel->count() > 0) {
-      if (!(a->pixel > 0.0) || !(a->pixel <= 1.0))
-        throw InputError("--pixel", "expected a pixel size in (0, 1] m");
-      opt.pixel_m = a->pixel;
-    }
+    if (a->pixel > 0.0) opt.pixel_m = a->pixel;
     if (a->fusion == "sum")
       opt.fusion = locate::Fusion::sum;
     else if (a->fusion == "product")
@@ -126,9 +123,6 @@ Runner add_locate(CLI::App& app) {
       opt.loss = locate::Loss::none;
     else
       throw InputError("--loss", "expected huber, cauchy or none, got '" + a->loss + "'");
-    // Below a picosecond no pick is timed, and chi2 overflows.
-    if (!std::isfinite(a->sigma_t) || !(a->sigma_t >= 1e-12) || a->sigma_t > 1e-3)
-      throw InputError("--sigma-t", "must be in [1e-12, 1e-3] s");
     opt.uncertainty.sigma_full_quality_s = a->sigma_t;
     opt.uncertainty.sigma_max_s = std::max(opt.uncertainty.sigma_max_s, a->sigma_t);
     if (!a->near_field.empty()) opt.near_field = locate::read_shock_speed_profile(a->near_field);

@@ -44,23 +44,23 @@ Runner add_pick(CLI::App& app) {
   cmd->add_option("--threshold-factor", o.threshold_factor,
                   "threshold picker: multiple of the pre-trigger noise RMS")
       ->capture_default_str()
-      ->check(CLI::Range(1e-3, 1e6));
+      ->check(number_in(1e-3, 1e6));
   // Windows between a nanosecond and a second; ratios and factors above 1.
   cmd->add_option("--sta", o.sta_s, "short-term window in s")
       ->capture_default_str()
-      ->check(CLI::Range(1e-9, 1.0));
+      ->check(number_in(1e-9, 1.0));
   cmd->add_option("--lta", o.lta_s, "long-term window in s")
       ->capture_default_str()
-      ->check(CLI::Range(1e-9, 10.0));
+      ->check(number_in(1e-9, 10.0));
   cmd->add_option("--trigger-ratio", o.trigger_ratio, "STA/LTA trigger ratio")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 1e6));
+      ->check(number_in(1.0, 1e6));
   cmd->add_option("--aic-window", o.aic_window_s, "AIC/Hinkley window around the trigger in s")
       ->capture_default_str()
-      ->check(CLI::Range(1e-9, 1.0));
+      ->check(number_in(1e-9, 1.0));
   cmd->add_option("--min-quality", o.min_quality, "drop picks below this quality")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(number_in(0.0, 1.0));
   cmd->add_option("--out", args->out, "output arrivals CSV (id,arrival_s,quality)")->required();
 
   return [args] {

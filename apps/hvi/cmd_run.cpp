@@ -171,8 +171,7 @@ Runner add_run(CLI::App& app) {
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_flag("--no-scalograms", a->no_scalograms, "spectra only in the analysis");
   cmd->add_flag("--force", a->force,
-                "simulate a scene beyond the work bounds (2e7 particles or elements, 3e10 "
-                "particle-steps, 5e11 element-steps)");
+                "simulate a scene beyond the work bounds (" + sim::describe({}) + ")");
   return [a] {
     if (!a->speed.empty() && a->speed != "auto") {
       const double v = parse_number(a->speed, "--speed");

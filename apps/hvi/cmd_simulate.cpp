@@ -45,8 +45,7 @@ Runner add_simulate(CLI::App& app) {
       ->check(thread_count());
   cmd->add_flag("--quiet", args->quiet, "no progress line");
   cmd->add_flag("--force", args->force,
-                "simulate a scene beyond the work bounds (2e7 particles or elements, 3e10 "
-                "particle-steps, 5e11 element-steps)");
+                "simulate a scene beyond the work bounds (" + sim::describe({}) + ")");
 
   return [args] {
     const sim::Scene scene = sim::load_scene(args->scene, args->overrides);

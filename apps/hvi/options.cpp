@@ -1,5 +1,7 @@
 #include "apps/hvi/options.hpp"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
 
@@ -59,6 +61,25 @@ CLI::Validator finite_number() {
         return std::string();
       },
       "FINITE");
+}
+
+CLI::Validator number_in(double lo, double hi, bool lo_open) {
+  return CLI::Validator(
+      [=](std::string& text) {
+        double v = 0.0;
+        const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        const bool above = lo_open ? v > lo : v >= lo;
+        if (ec != std::errc() || p != text.data() + text.size() || !std::isfinite(v) || !above ||
+            !(v <= hi))
+          return fmt::format("expected a number in {}{:g}, {:g}], got '{}'", lo_open ? "(" : "[",
+                             lo, hi, text.substr(0, 40));
+        return std::string();
+      },
+      fmt::format("{}{:g},{:g}]", lo_open ? "(" : "[", lo, hi));
+}
+
+CLI::Validator arrival_sigma() {
+  return number_in(1e-12, 1e-3);
 }
 
 CLI::Validator thread_count() {

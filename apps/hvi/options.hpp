@@ -24,6 +24,12 @@ std::string file_stem(const std::string& id);
 // 0..1024 (0: all cores) so no OpenMP runtime is asked for 100000 threads.
 CLI::Validator finite_number();
 CLI::Validator thread_count();
+// A finite number in [lo, hi] ((lo, hi] when lo_open), said as such when not
+// (CLI::Range prints 1e-12 as 0.000000).
+CLI::Validator number_in(double lo, double hi, bool lo_open = false);
+// A quality-1 pick's standard deviation: 1e-12 to 1e-3 s (below a picosecond
+// no pick is timed, and chi2 overflows).
+CLI::Validator arrival_sigma();
 
 // The picker flags every command that picks arrivals takes (pick, locate, events).
 struct PickFlags {
