@@ -7,6 +7,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libtomlplusplus-dev
   nlohmann-json3-dev libfmt-dev libsqlite3-dev libflac-dev libpugixml-dev ccache
   clang libclang-rt-14-dev
+  paraview python3-paraview python3-h5py xvfb
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -22,6 +22,7 @@
 #include "sim/fe/solver.hpp"
 #include "sim/hugoniot.hpp"
 #include "sim/output/gauges_h5.hpp"
+#include "sim/output/plate.hpp"
 #include "sim/output/snapshots.hpp"
 #include "sim/sph/solver.hpp"
 #include "sim/tie/coupled.hpp"
@@ -668,12 +669,22 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
           sphere * 1e6, pr.diameter_m / 4.0 * 1e3));
   }
 
+  // ParaView series: the particles (particles.xdmf) and the FE plate (plate.xdmf).
   std::unique_ptr<output::SnapshotSeries> snapshots;
-  if (!options.out_dir.empty() && model.sph && scene.time.snapshot_interval_s > 0.0) {
+  std::unique_ptr<output::PlateSeries> plate_snapshots;
+  const bool snapshotting = !options.out_dir.empty() && scene.time.snapshot_interval_s > 0.0;
+  if (snapshotting) {
     CpuScope c(timing.output);
-    snapshots = std::make_unique<output::SnapshotSeries>(options.out_dir);
+    if (model.sph) snapshots = std::make_unique<output::SnapshotSeries>(options.out_dir);
+    if (model.fe) plate_snapshots = std::make_unique<output::PlateSeries>(options.out_dir);
   }
   double next_snapshot = 0.0;
+  auto write_snapshots = [&](double time_s) {
+    CpuScope c(timing.output);
+    if (snapshots) snapshots->write(model.sph->particles(), time_s);
+    if (plate_snapshots) plate_snapshots->write(*model.fe, time_s);
+    next_snapshot += scene.time.snapshot_interval_s;
+  };
 
   const double end = scene.time.end_s;
   const double gauge_dt = 1.0 / scene.time.gauge_rate_hz;
@@ -709,11 +720,7 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
     out.time_s.push_back(static_cast<double>(taken) * gauge_dt);
     ++taken;
   }
-  if (snapshots) {
-    CpuScope c(timing.output);
-    snapshots->write(model.sph->particles(), t);
-    next_snapshot = scene.time.snapshot_interval_s;
-  }
+  if (snapshotting) write_snapshots(t);
 
   const auto loop0 = std::chrono::steady_clock::now();
   std::size_t steps = 0;
@@ -761,11 +768,7 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
       max_drift = std::max(max_drift, drift());
     }
     t = t_new;
-    if (snapshots && t >= next_snapshot - 1e-15) {
-      CpuScope c(timing.output);
-      snapshots->write(model.sph->particles(), t);
-      next_snapshot += scene.time.snapshot_interval_s;
-    }
+    if (snapshotting && t >= next_snapshot - 1e-15) write_snapshots(t);
     progress.update(t / end,
                     fmt::format("step {}  t {:.3g} us  dt {:.3g} ns", steps, t * 1e6, dt * 1e9));
   }

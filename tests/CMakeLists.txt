@@ -39,6 +39,7 @@ endfunction()
 
 # Files whose file-local helpers share names with another file's (unity batches).
 set_source_files_properties(dsp/spectrum_test.cpp sim/models_test.cpp locate/auto_speed_test.cpp
+                            sim/tie_timing_test.cpp
                             PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 hvi_add_tests(core hvi::core)
@@ -48,4 +49,22 @@ hvi_add_tests(sim hvi::sim)
 hvi_add_tests(vallen hvi::vallen hvi::dsp hvi::locate)
 if(HVI_APPS)
   hvi_add_tests(e2e hvi::dsp hvi::locate hvi::sim hvi::vallen)
+
+  # ParaView 5.11 (Debian's paraview + python3-paraview) opens the snapshots with its default
+  # XDMF reader: a 2 us default run, then tests/paraview/check_xdmf.py under pvpython. Without
+  # pvpython (or /usr/bin/python3 with h5py) the test is still there and fails saying so.
+  find_program(HVI_PVPYTHON pvpython)
+  find_program(HVI_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(HVI_SYSTEM_PYTHON)
+    add_test(NAME ParaView.Xdmf
+             COMMAND ${HVI_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/paraview/check_xdmf.py
+                     --hvi $<TARGET_FILE:hvi> --pvpython ${HVI_PVPYTHON}
+                     --scene ${PROJECT_SOURCE_DIR}/data/scenes/default.toml
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/paraview_xdmf)
+  else()
+    set(msg "ParaView.Xdmf: no /usr/bin/python3: install python3-h5py, paraview and")
+    string(APPEND msg " python3-paraview (scripts/install-deps.sh), then re-run cmake")
+    add_test(NAME ParaView.Xdmf COMMAND sh -c "echo '${msg}' >&2; exit 1")
+  endif()
+  set_tests_properties(ParaView.Xdmf PROPERTIES LABELS paraview TIMEOUT 300)
 endif()

@@ -1117,6 +1117,15 @@ std::array<double, 3> Solver::velocity(std::size_t n) const {
 double Solver::mass(std::size_t n) const {
   return impl_->mass.at(n);
 }
+const std::vector<double>& Solver::displacements(int d) const {
+  return impl_->u[static_cast<std::size_t>(d)];
+}
+const std::vector<double>& Solver::velocities(int d) const {
+  return impl_->v[static_cast<std::size_t>(d)];
+}
+double Solver::shear_modulus() const {
+  return impl_->mu;
+}
 
 void Solver::set_initial_state(const Field& uf, const Field& vf) {
   Impl& s = *impl_;

@@ -111,6 +111,14 @@ struct Grid {
   std::array<double, 3> position(int i, int j, int k) const {
     return {x0 + i * hx, y0 + j * hy, z0 + k * hz};
   }
+  // Element (i, j, k)'s corners in VTK/XDMF hexahedron order: the face at z_k
+  // counter-clockwise seen from +z ((i,j), (i+1,j), (i+1,j+1), (i,j+1)), then the
+  // same at z_k+1 (a positive Jacobian).
+  std::array<std::size_t, 8> hexahedron(int i, int j, int k) const {
+    return {
+        node(i, j, k),     node(i + 1, j, k),     node(i + 1, j + 1, k),     node(i, j + 1, k),
+        node(i, j, k + 1), node(i + 1, j, k + 1), node(i + 1, j + 1, k + 1), node(i, j + 1, k + 1)};
+  }
 };
 
 struct SurfaceStrain {
@@ -207,6 +215,12 @@ class Solver {
   std::array<double, 3> displacement(std::size_t node) const;
   std::array<double, 3> velocity(std::size_t node) const;
   double mass(std::size_t node) const;
+  // Whole node fields of component d (0 x, 1 y, 2 z), indexed like displacement():
+  // u_{n+1} at time() and the leapfrog velocity v_{n+1/2} of the last step (half a
+  // step behind time()).
+  const std::vector<double>& displacements(int d) const;
+  const std::vector<double>& velocities(int d) const;
+  double shear_modulus() const;  // G0 of the plate (Pa)
   // Initial state (before the first step): u, v as functions of the node position.
   using Field = std::function<std::array<double, 3>(double x, double y, double z)>;
   void set_initial_state(const Field& u, const Field& v);

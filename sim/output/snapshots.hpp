@@ -5,7 +5,9 @@
 // after each snapshot, so an interrupted run leaves a valid series.
 // Per file: /position_m [N,3], /velocity_m_s [N,3], /density_kg_m3,
 // /pressure_pa, /energy_j_kg, /von_mises_pa, /plastic_strain, /damage,
-// /temperature_k, /material (0 projectile, 1 target) [N]; attribute time_s.
+// /temperature_k, /material (0 projectile, 1 target) [N]; /connectivity int64 [N]
+// (0..N-1: particle i is vertex cell i; ParaView's default Xdmf3 reader makes no
+// cells from a Polyvertex topology without it); attribute time_s.
 #include <filesystem>
 #include <string>
 #include <vector>
