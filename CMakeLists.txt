@@ -23,6 +23,7 @@ endif()
 
 include(cmake/HviOptions.cmake)
 include(cmake/HviDependencies.cmake)
+include(cmake/HviVersion.cmake)
 
 option(HVI_FUZZ "Build only the libFuzzer targets of fuzz/ (needs clang; scripts/fuzz.sh)" OFF)
 if(HVI_FUZZ)

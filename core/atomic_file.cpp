@@ -8,12 +8,14 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <mutex>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/version.hpp"
 
 namespace hvi::io {
 
@@ -132,11 +134,42 @@ void write_text(const fs::path& path, std::string_view text) {
   });
 }
 
-// Every JSON output says which hvi wrote it (DESIGN.md).
+std::string command_line() {
+  // /proc/self/cmdline: the arguments as the process got them, NUL-separated.
+  std::ifstream in("/proc/self/cmdline", std::ios::binary);
+  const std::string raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string line, arg;
+  auto flush = [&] {
+    // Quoted like a POSIX shell would need it, so the line can be pasted back.
+    const bool plain = !arg.empty() && arg.find_first_not_of(
+                                           "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                           "0123456789_-./=,:+@%") == std::string::npos;
+    if (!line.empty()) line += ' ';
+    if (plain) {
+      line += arg;
+    } else {
+      line += '\'';
+      for (char c : arg) line += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      line += '\'';
+    }
+    arg.clear();
+  };
+  for (char c : raw) {
+    if (c == '\0')
+      flush();
+    else
+      arg += c;
+  }
+  if (!arg.empty()) flush();
+  return line;
+}
+
+// Every JSON output says which hvi wrote it and how it was called (DESIGN.md).
 void write_json(const fs::path& path, const nlohmann::json& value) {
   if (value.is_object() && !value.contains("hvi_version")) {
     nlohmann::json stamped = value;
-    stamped["hvi_version"] = HVI_VERSION;
+    stamped["hvi_version"] = build_version();
+    if (!stamped.contains("command_line")) stamped["command_line"] = command_line();
     write_text(path, stamped.dump(2) + "\n");
     return;
   }

@@ -15,7 +15,11 @@ namespace hvi::io {
 void write_atomically(const std::filesystem::path& path,
                       const std::function<void(const std::filesystem::path& tmp)>& write);
 void write_text(const std::filesystem::path& path, std::string_view text);
+// An object gains "hvi_version" (core/version.hpp) and "command_line" (this
+// process's arguments, shell-quoted) unless it names them itself.
 void write_json(const std::filesystem::path& path, const nlohmann::json& value);
+// This process's command line, shell-quoted (from /proc/self/cmdline).
+std::string command_line();
 // Creates the output directory (and parents); an existing non-directory is an InputError.
 void ensure_directory(const std::filesystem::path& dir);
 

@@ -1,7 +1,10 @@
 #include "core/material.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
+#include <set>
 #include <string>
 
 #include <fmt/format.h>
@@ -82,6 +85,12 @@ Material read_material_file(const std::filesystem::path& path) {
       m.name = *name;
       continue;
     }
+    if (k == "source") {
+      const auto source = node.value<std::string>();
+      if (!source) throw InputError(where(path, node), "key 'source': expected a string");
+      m.source = *source;
+      continue;
+    }
     const auto it = fields().find(k);
     if (it == fields().end()) throw InputError(where(path, node), "unknown key '" + k + "'");
     const auto value = node.value<double>();
@@ -118,13 +127,51 @@ Material read_material_file(const std::filesystem::path& path) {
   return m;
 }
 
+std::vector<std::filesystem::path> material_dirs() {
+  std::vector<std::filesystem::path> dirs;
+  if (const char* env = std::getenv("HVI_MATERIALS_PATH"); env && *env) {
+    std::string list = env;
+    std::size_t from = 0;
+    while (from <= list.size()) {
+      const std::size_t to = std::min(list.find(':', from), list.size());
+      if (to > from) dirs.emplace_back(list.substr(from, to - from));
+      from = to + 1;
+    }
+  }
+  dirs.push_back(data_dir() / "materials");
+  return dirs;
+}
+
 Material load_material(const std::string& name) {
   if (name.empty() || name.find_first_of("/\\.") != std::string::npos)
-    throw InputError("material", "'" + name + "' is not a material name (see data/materials/)");
-  const auto path = data_dir() / "materials" / (name + ".toml");
-  if (!std::filesystem::exists(path))
-    throw InputError("material", "unknown material '" + name + "' (no " + path.string() + ")");
-  return read_material_file(path);
+    throw InputError("material", "'" + name + "' is not a material name (see hvi materials)");
+  std::string searched;
+  for (const auto& dir : material_dirs()) {
+    const auto path = dir / (name + ".toml");
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(path, ec)) return read_material_file(path);
+    searched += (searched.empty() ? "" : ", ") + dir.string();
+  }
+  throw InputError("material",
+                   "unknown material '" + name + "' (not in " + searched + "; see hvi materials)");
+}
+
+std::vector<MaterialEntry> list_materials() {
+  std::vector<MaterialEntry> out;
+  std::set<std::string> seen;
+  for (const auto& dir : material_dirs()) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) continue;
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+      if (e.path().extension() == ".toml" && e.is_regular_file(ec)) files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      const std::string name = f.stem().string();
+      out.push_back({name, f, !seen.insert(name).second});
+    }
+  }
+  return out;
 }
 
 }  // namespace hvi

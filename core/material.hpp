@@ -5,11 +5,13 @@
 // the elastic constants, sim needs all of it.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace hvi {
 
 struct Material {
   std::string name;
+  std::string source;  // where the numbers come from (optional key "source")
   // Shock EOS (Mie-Grueneisen, linear Us-up Hugoniot).
   double density_kg_m3 = 0.0;            // rho0
   double gruneisen = 0.0;                // Gamma0
@@ -39,10 +41,26 @@ struct Material {
   double plate_speed_m_s() const;         // S0 at low frequency: sqrt(E / (rho0 (1 - nu^2)))
 };
 
-// Reads data/materials/<name>.toml (see data_dir()); unknown names, unknown keys,
-// missing keys and impossible values (non-positive density, moduli, speeds,
-// nu outside (-1, 0.5)) are InputErrors naming the file and key.
+// Where materials are looked up, first match wins: each directory of
+// $HVI_MATERIALS_PATH (colon-separated; `hvi --materials DIR` prepends to it),
+// then the built-in data/materials (see data_dir()). A user file of a
+// built-in's name replaces it; `hvi materials` shows which file each name reads.
+std::vector<std::filesystem::path> material_dirs();
+
+// Reads <dir>/<name>.toml from the first of material_dirs() that has it;
+// unknown names, unknown keys, missing keys and impossible values
+// (non-positive density, moduli, speeds, nu outside (-1, 0.5)) are
+// InputErrors naming the file and key.
 Material load_material(const std::string& name);
 Material read_material_file(const std::filesystem::path& path);
+
+// Every material file of material_dirs(): name, file, and whether an earlier
+// directory's file of the same name shadows it.
+struct MaterialEntry {
+  std::string name;
+  std::filesystem::path file;
+  bool shadowed = false;
+};
+std::vector<MaterialEntry> list_materials();
 
 }  // namespace hvi

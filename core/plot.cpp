@@ -15,7 +15,8 @@ namespace hvi::plot {
 namespace {
 
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
-constexpr int kMarginLeft = 95;
+constexpr int kMarginLeft = 95;  // at least; wider when tick labels need it
+constexpr double kTickScale = 0.45;
 constexpr int kMarginRight = 30;
 constexpr int kMarginTop = 50;
 constexpr int kMarginBottom = 70;
@@ -54,6 +55,22 @@ void put_vertical_text(cv::Mat& img, const std::string& s, cv::Point centre, dou
 
 double to_axis(double v, Scale s) {
   return s == Scale::log ? std::log10(v) : v;
+}
+
+std::vector<std::pair<double, std::string>> tick_labels(Range r, Scale s) {
+  const auto t = ticks(r, s);
+  const double step = t.size() > 1 ? std::abs(t[1] - t[0]) : 1.0;
+  std::vector<std::pair<double, std::string>> out;
+  for (double v : t)
+    out.emplace_back(v, s == Scale::log ? fmt::format("{:g}", v) : tick_label(v, step));
+  return out;
+}
+
+// White text with a dark outline: legible on white paper and on a dark map alike.
+void put_outlined(cv::Mat& img, const std::string& s, cv::Point at, double scale,
+                  const cv::Scalar& fill = colour::white) {
+  put_text(img, s, at, scale, {40, 40, 40}, 4);
+  put_text(img, s, at, scale, fill, 1);
 }
 
 }  // namespace
@@ -104,8 +121,15 @@ Figure::Figure(Range x, Range y, FigureOptions options)
     throw InputError("plot", "log y axis needs y > 0");
   canvas_ = cv::Mat(options_.height, options_.width, CV_8UC3, colour::white);
   const int right = kMarginRight + (options_.colour_bar ? kColourBarRoom : 0);
-  area_ = cv::Rect(kMarginLeft, kMarginTop, options_.width - kMarginLeft - right,
-                   options_.height - kMarginTop - kMarginBottom);
+  // Room for the widest y tick label and the rotated y label beside it, so
+  // "1.5e-10" is never cut by the axis title.
+  int widest = 0;
+  if (options_.y_ticks)
+    for (const auto& [v, label] : tick_labels(y_, options_.y_scale))
+      widest = std::max(widest, text_size(label, kTickScale).width);
+  const int left = std::max(kMarginLeft, widest + 10 + 42);
+  const int top = kMarginTop + (options_.subtitle.empty() ? 0 : 22);
+  area_ = cv::Rect(left, top, options_.width - left - right, options_.height - top - kMarginBottom);
   if (options_.equal_aspect) {
     const double sx = area_.width / (x_.hi - x_.lo);
     const double sy = area_.height / (y_.hi - y_.lo);
@@ -168,14 +192,19 @@ void Figure::line(std::span<const double> x, std::span<const double> y, const cv
       continue;
     }
     const cv::Point2d p = to_pixel(x[i], y[i]);
-    if (have_prev) {
+    if (have_prev && !dashed) {
+      cv::line(plot_area, fixed(prev), fixed(p), bgr, thickness, cv::LINE_AA, kShift);
+    } else if (have_prev) {
+      // 10 px on, 6 px off along the curve, also across one long segment.
       const double len = cv::norm(p - prev);
-      bool draw = true;
-      if (dashed) {
-        draw = std::fmod(dash_phase, 16.0) < 10.0;
-        dash_phase += len;
+      const int pieces = std::max(1, static_cast<int>(std::ceil(len / 2.0)));
+      for (int k = 0; k < pieces; ++k) {
+        const cv::Point2d a = prev + (p - prev) * (static_cast<double>(k) / pieces);
+        const cv::Point2d b = prev + (p - prev) * (static_cast<double>(k + 1) / pieces);
+        if (std::fmod(dash_phase, 16.0) < 10.0)
+          cv::line(plot_area, fixed(a), fixed(b), bgr, thickness, cv::LINE_AA, kShift);
+        dash_phase += len / pieces;
       }
-      if (draw) cv::line(plot_area, fixed(prev), fixed(p), bgr, thickness, cv::LINE_AA, kShift);
     }
     prev = p;
     have_prev = true;
@@ -205,10 +234,30 @@ void Figure::heat_map(const cv::Mat& values, Range colour_range, int colormap,
   resized.copyTo(canvas_(area_));
 }
 
-void Figure::marker(double x, double y, Marker shape, const cv::Scalar& bgr, int size,
-                    const std::string& label) {
-  const cv::Point2d p = to_pixel(x, y);
-  const cv::Point c(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+void Figure::heat_map(const cv::Mat& values, Range colour_range, int colormap, Range x, Range y) {
+  CV_Assert(values.type() == CV_64F && !values.empty());
+  colour_range_ = colour_range;
+  colormap_ = colormap;
+  const double span = colour_range.hi > colour_range.lo ? colour_range.hi - colour_range.lo : 1.0;
+  cv::Mat scaled, rgb;
+  values.convertTo(scaled, CV_8U, 255.0 / span, -255.0 * colour_range.lo / span);
+  cv::applyColorMap(scaled, rgb, colormap);
+  const cv::Point2d a = to_pixel(x.lo, y.hi), b = to_pixel(x.hi, y.lo);
+  const cv::Rect target(
+      cv::Point(static_cast<int>(std::lround(a.x)), static_cast<int>(std::lround(a.y))),
+      cv::Point(static_cast<int>(std::lround(b.x)), static_cast<int>(std::lround(b.y))));
+  if (target.width <= 0 || target.height <= 0) return;
+  cv::Mat resized;
+  cv::resize(rgb, resized, target.size(), 0, 0,
+             values.cols < target.width / 2 ? cv::INTER_NEAREST : cv::INTER_AREA);
+  const cv::Rect shown = target & area_;
+  if (shown.area() <= 0) return;
+  resized(shown - target.tl()).copyTo(canvas_(shown));
+}
+
+namespace {
+// A marker centred on c; light fills get a dark edge so they show on white too.
+void draw_marker(cv::Mat& canvas_, cv::Point c, Marker shape, const cv::Scalar& bgr, int size) {
   const int s = size;
   switch (shape) {
     case Marker::circle:
@@ -226,7 +275,9 @@ void Figure::marker(double x, double y, Marker shape, const cv::Scalar& bgr, int
     case Marker::triangle: {
       std::vector<cv::Point> tri{c + cv::Point(0, -s), c + cv::Point(s, s), c + cv::Point(-s, s)};
       cv::fillConvexPoly(canvas_, tri, bgr, cv::LINE_AA);
-      cv::polylines(canvas_, tri, true, colour::white, 1, cv::LINE_AA);
+      cv::polylines(canvas_, tri, true,
+                    bgr[0] + bgr[1] + bgr[2] > 600 ? cv::Scalar(40, 40, 40) : colour::white, 1,
+                    cv::LINE_AA);
       break;
     }
     case Marker::square:
@@ -242,10 +293,32 @@ void Figure::marker(double x, double y, Marker shape, const cv::Scalar& bgr, int
       }
       break;
   }
+}
+}  // namespace
+
+void Figure::marker(double x, double y, Marker shape, const cv::Scalar& bgr, int size,
+                    const std::string& label) {
+  const cv::Point2d p = to_pixel(x, y);
+  const cv::Point c(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+  draw_marker(canvas_, c, shape, bgr, size);
+  const int s = size;
   if (!label.empty()) {
-    const cv::Point at = c + cv::Point(s + 4, -s - 2);
-    put_text(canvas_, label, at, 0.5, colour::white, 4);
-    put_text(canvas_, label, at, 0.5, bgr, 1);
+    // Up and to the right of the marker; to the left or below where that would
+    // leave the canvas.
+    const cv::Size sz = text_size(label, 0.5, 2);
+    cv::Point at = c + cv::Point(s + 4, -s - 2);
+    if (at.x + sz.width > canvas_.cols - 4) at.x = c.x - s - 4 - sz.width;
+    if (at.y - sz.height < 4) at.y = c.y + s + 4 + sz.height;
+    at.x = std::max(at.x, 4);
+    at.y = std::min(at.y, canvas_.rows - 4);
+    // Light colours get a dark outline, dark ones a white one: both read on
+    // white paper and on a dark map.
+    if (bgr[0] + bgr[1] + bgr[2] > 600) {
+      put_outlined(canvas_, label, at, 0.5, bgr);
+    } else {
+      put_text(canvas_, label, at, 0.5, colour::white, 4);
+      put_text(canvas_, label, at, 0.5, bgr, 1);
+    }
   }
 }
 
@@ -270,10 +343,50 @@ void Figure::text(double x, double y, const std::string& label, const cv::Scalar
   put_text(canvas_, label, at, scale, bgr, 1);
 }
 
-void Figure::legend(const std::vector<std::pair<std::string, cv::Scalar>>& entries) {
+namespace {
+void legend_swatch(cv::Mat& img, cv::Point from, const Figure::LegendEntry& e) {
+  if (e.marker) {
+    draw_marker(img, from + cv::Point(14, 0), *e.marker, e.bgr, 7);
+    return;
+  }
+  // A light colour gets a dark edge, or it would vanish on the white strip.
+  const bool light = e.bgr[0] + e.bgr[1] + e.bgr[2] > 600;
+  for (int x = 0; x < 28; x += e.dashed ? 10 : 28) {
+    const cv::Point a = from + cv::Point(x, 0), b = from + cv::Point(e.dashed ? x + 6 : 28, 0);
+    if (light) cv::line(img, a, b, {60, 60, 60}, 5, cv::LINE_AA);
+    cv::line(img, a, b, e.bgr, 3, cv::LINE_AA);
+  }
+}
+}  // namespace
+
+cv::Mat Figure::legend_strip(int width) const {
+  // Entries flow left to right and wrap; each one is a swatch and its name.
+  const int row = 24, pad = 12;
+  std::vector<std::pair<cv::Point, std::size_t>> places;
+  int x = pad, y = 0;
+  for (std::size_t i = 0; i < legend_entries_.size(); ++i) {
+    const int w = 36 + text_size(legend_entries_[i].name, 0.5).width + 24;
+    if (x + w > width - pad && x > pad) x = pad, y += row;
+    places.push_back({{x, y}, i});
+    x += w;
+  }
+  cv::Mat strip(y + row + 10, width, CV_8UC3, colour::white);
+  for (const auto& [at, i] : places) {
+    const int yy = at.y + row / 2 + 2;
+    legend_swatch(strip, {at.x, yy}, legend_entries_[i]);
+    put_text(strip, legend_entries_[i].name, {at.x + 36, yy + 5}, 0.5, colour::black);
+  }
+  return strip;
+}
+
+void Figure::legend(const std::vector<LegendEntry>& entries) {
   if (entries.empty()) return;
+  if (options_.legend_below) {
+    legend_entries_.insert(legend_entries_.end(), entries.begin(), entries.end());
+    return;
+  }
   int width = 0;
-  for (const auto& [name, c] : entries) width = std::max(width, text_size(name, 0.5).width);
+  for (const auto& e : entries) width = std::max(width, text_size(e.name, 0.5).width);
   const int row = 22;
   const cv::Rect box(area_.x + area_.width - width - 60, area_.y + 8, width + 52,
                      row * static_cast<int>(entries.size()) + 8);
@@ -282,8 +395,8 @@ void Figure::legend(const std::vector<std::pair<std::string, cv::Scalar>>& entri
   cv::rectangle(canvas_, box, colour::grey, 1);
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const int yy = box.y + 4 + row * static_cast<int>(i) + row / 2;
-    cv::line(canvas_, {box.x + 8, yy}, {box.x + 36, yy}, entries[i].second, 3, cv::LINE_AA);
-    put_text(canvas_, entries[i].first, {box.x + 44, yy + 5}, 0.5, colour::black);
+    legend_swatch(canvas_, {box.x + 8, yy}, entries[i]);
+    put_text(canvas_, entries[i].name, {box.x + 44, yy + 5}, 0.5, colour::black);
   }
 }
 
@@ -300,26 +413,24 @@ void Figure::scale_bar(double length, const std::string& label) {
 void Figure::draw_frame() {
   cv::rectangle(canvas_, area_, colour::black, 1);
   auto draw_ticks = [&](Range r, Scale s, bool is_x) {
-    const auto t = ticks(r, s);
-    const double step = t.size() > 1 ? std::abs(t[1] - t[0]) : 1.0;
-    for (double v : t) {
-      const std::string lbl = s == Scale::log ? fmt::format("{:g}", v) : tick_label(v, step);
-      const cv::Size sz = text_size(lbl, 0.45);
+    for (const auto& [v, lbl] : tick_labels(r, s)) {
+      const cv::Size sz = text_size(lbl, kTickScale);
       if (is_x) {
         const int px = static_cast<int>(std::lround(map_x(v)));
         cv::line(canvas_, {px, area_.y + area_.height}, {px, area_.y + area_.height + 6},
                  colour::black, 1);
-        put_text(canvas_, lbl, {px - sz.width / 2, area_.y + area_.height + 22}, 0.45,
+        put_text(canvas_, lbl, {px - sz.width / 2, area_.y + area_.height + 22}, kTickScale,
                  colour::black);
       } else {
         const int py = static_cast<int>(std::lround(map_y(v)));
         cv::line(canvas_, {area_.x - 6, py}, {area_.x, py}, colour::black, 1);
-        put_text(canvas_, lbl, {area_.x - 10 - sz.width, py + sz.height / 2}, 0.45, colour::black);
+        put_text(canvas_, lbl, {area_.x - 10 - sz.width, py + sz.height / 2}, kTickScale,
+                 colour::black);
       }
     }
   };
   draw_ticks(x_, options_.x_scale, true);
-  draw_ticks(y_, options_.y_scale, false);
+  if (options_.y_ticks) draw_ticks(y_, options_.y_scale, false);
   if (!options_.x_label.empty()) {
     const cv::Size sz = text_size(options_.x_label, 0.55);
     put_text(canvas_, options_.x_label,
@@ -332,6 +443,11 @@ void Figure::draw_frame() {
     const cv::Size sz = text_size(options_.title, 0.65);
     put_text(canvas_, options_.title, {options_.width / 2 - sz.width / 2, 32}, 0.65, colour::black,
              1);
+  }
+  if (!options_.subtitle.empty()) {
+    const cv::Size sz = text_size(options_.subtitle, 0.52);
+    put_text(canvas_, options_.subtitle, {options_.width / 2 - sz.width / 2, 56}, 0.52,
+             {60, 60, 60}, 1);
   }
   if (options_.colour_bar && colormap_ >= 0) draw_colour_bar();
 }
@@ -362,13 +478,38 @@ void Figure::draw_colour_bar() {
         {std::min(options_.width - 12, bar_.x + bar_.width + 78), bar_.y + bar_.height / 2}, 0.5);
 }
 
-void Figure::save_png(const std::filesystem::path& path) {
+cv::Mat Figure::render() {
   if (!frame_drawn_) {
     draw_frame();
     frame_drawn_ = true;
   }
+  if (legend_entries_.empty()) return canvas_.clone();
+  cv::Mat out;
+  cv::vconcat(canvas_, legend_strip(canvas_.cols), out);
+  return out;
+}
+
+void Figure::save_png(const std::filesystem::path& path) {
+  plot::save_png(path, render());
+}
+
+cv::Mat side_by_side(const std::vector<cv::Mat>& pictures) {
+  int height = 0;
+  for (const auto& p : pictures) height = std::max(height, p.rows);
+  std::vector<cv::Mat> padded;
+  for (const auto& p : pictures) {
+    cv::Mat q;
+    cv::copyMakeBorder(p, q, 0, height - p.rows, 0, 0, cv::BORDER_CONSTANT, colour::white);
+    padded.push_back(q);
+  }
+  cv::Mat out;
+  cv::hconcat(padded, out);
+  return out;
+}
+
+void save_png(const std::filesystem::path& path, const cv::Mat& picture) {
   std::vector<unsigned char> bytes;
-  if (!cv::imencode(".png", canvas_, bytes)) throw std::runtime_error("PNG encoding failed");
+  if (!cv::imencode(".png", picture, bytes)) throw std::runtime_error("PNG encoding failed");
   io::write_text(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 

@@ -5,6 +5,7 @@
 // 1-2-5 steps, decades on log axes) and layout are handled here so every image
 // of the toolkit reads the same way.
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
@@ -25,6 +26,7 @@ struct FigureOptions {
   int width = 1000;
   int height = 640;
   std::string title;
+  std::string subtitle;  // a second, smaller line under the title (a caption)
   std::string x_label;
   std::string y_label;
   Scale x_scale = Scale::linear;
@@ -32,6 +34,10 @@ struct FigureOptions {
   bool equal_aspect = false;  // one data unit is as long on x as on y (maps)
   bool colour_bar = false;    // reserve room on the right for a colour bar
   std::string colour_bar_label;
+  // The legend goes in a strip below the figure instead of over the data, so it
+  // never hides a sensor or a curve (maps); line plots keep it inside.
+  bool legend_below = false;
+  bool y_ticks = true;  // false: no y tick labels (stacked traces label themselves)
 };
 
 // BGR colours that stay distinct on white and on the viridis/inferno maps.
@@ -60,6 +66,11 @@ class Figure {
   // mask (optional, CV_8U, same size): 0 marks pixels drawn dimmed (e.g. cone of influence).
   void heat_map(const cv::Mat& values, Range colour_range, int colormap,
                 const cv::Mat& mask = cv::Mat());
+  // The same over the data rectangle [x.lo, x.hi] x [y.lo, y.hi] only (an image
+  // smaller than the figure's range); what falls outside the axes is cut.
+  void heat_map(const cv::Mat& values, Range colour_range, int colormap, Range x, Range y);
+  // The label is outlined (legible on white and on dark maps) and flips to the
+  // other side of the marker rather than leave the canvas.
   void marker(double x, double y, Marker shape, const cv::Scalar& bgr, int size = 9,
               const std::string& label = {});
   // Ellipse with semi-axes a (along angle_rad from +x) and b, in data units.
@@ -67,18 +78,28 @@ class Figure {
                int thickness = 2);
   void text(double x, double y, const std::string& label, const cv::Scalar& bgr,
             double scale = 0.5);
-  void legend(const std::vector<std::pair<std::string, cv::Scalar>>& entries);
+  struct LegendEntry {
+    std::string name;
+    cv::Scalar bgr;
+    bool dashed = false;
+    std::optional<Marker> marker;  // a marker instead of a line swatch
+  };
+  void legend(const std::vector<LegendEntry>& entries);
   // A scale bar of the given length in data units with its label, bottom left.
   void scale_bar(double length, const std::string& label);
 
+  // The finished picture: frame, ticks, labels and the legend strip (once).
+  cv::Mat render();
   void save_png(const std::filesystem::path& path);
   const cv::Mat& canvas() const { return canvas_; }
+  const cv::Rect& plot_area() const { return area_; }
   cv::Point2d to_pixel(double x, double y) const;
   bool inside(double x, double y) const;
 
  private:
   void draw_frame();
   void draw_colour_bar();
+  cv::Mat legend_strip(int width) const;
   double map_x(double x) const;
   double map_y(double y) const;
 
@@ -90,7 +111,12 @@ class Figure {
   Range colour_range_{};
   int colormap_ = -1;
   bool frame_drawn_ = false;
+  std::vector<LegendEntry> legend_entries_;  // legend_below: drawn by render()
 };
+
+// Pictures side by side (same height: shorter ones are padded with white).
+cv::Mat side_by_side(const std::vector<cv::Mat>& pictures);
+void save_png(const std::filesystem::path& path, const cv::Mat& picture);
 
 // "Nice" tick values covering [lo, hi] (1-2-5 steps; decades on log scale).
 std::vector<double> ticks(Range range, Scale scale, int target_count = 6);

@@ -18,11 +18,13 @@ std::string format_seconds(double s) {
 }
 }  // namespace
 
-Progress::Progress(std::string label, bool enabled)
+Progress::Progress(std::string label, bool enabled, std::chrono::milliseconds log_interval)
     : label_(std::move(label)),
-      active_(enabled && ::isatty(STDERR_FILENO) == 1),
+      active_(enabled),
+      terminal_(::isatty(STDERR_FILENO) == 1),
       start_(std::chrono::steady_clock::now()),
-      last_draw_(start_ - std::chrono::seconds(1)) {}
+      log_interval_(log_interval),
+      last_draw_(terminal_ ? start_ - std::chrono::seconds(1) : start_) {}
 
 Progress::~Progress() {
   finish();
@@ -31,19 +33,31 @@ Progress::~Progress() {
 void Progress::update(double fraction, const std::string& detail) {
   if (!active_ || finished_) return;
   const auto now = std::chrono::steady_clock::now();
-  if (now - last_draw_ < std::chrono::milliseconds(250)) return;
+  if (now - last_draw_ < (terminal_ ? std::chrono::milliseconds(250) : log_interval_)) return;
   last_draw_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double eta = fraction > 1e-6 ? elapsed * (1.0 - fraction) / fraction : -1.0;
-  fmt::print(stderr, "\r{}: {:5.1f}%  elapsed {}  ETA {}  {}\x1b[K", label_, 100.0 * fraction,
-             format_seconds(elapsed), format_seconds(eta), detail);
+  if (terminal_) {
+    fmt::print(stderr, "\r{}: {:5.1f}%  elapsed {}  ETA {}  {}\x1b[K", label_, 100.0 * fraction,
+               format_seconds(elapsed), format_seconds(eta), detail);
+  } else {
+    fmt::print(stderr, "{}: {:5.1f}%  elapsed {}  ETA {}  {}\n", label_, 100.0 * fraction,
+               format_seconds(elapsed), format_seconds(eta), detail);
+    logged_ = true;
+  }
   std::fflush(stderr);
 }
 
 void Progress::finish() {
   if (!active_ || finished_) return;
   finished_ = true;
-  fmt::print(stderr, "\n");
+  if (terminal_) {
+    fmt::print(stderr, "\n");
+  } else if (logged_) {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    fmt::print(stderr, "{}: done in {}\n", label_, format_seconds(elapsed));
+  }
 }
 
 }  // namespace hvi

@@ -6,15 +6,15 @@ set(hvi_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-rec
                    -fno-omit-frame-pointer)
 file(GLOB hvi_fuzz_core CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cpp)
 file(GLOB hvi_fuzz_vallen CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/vallen/*.cpp)
-add_library(hvi_fuzz_readers STATIC ${hvi_fuzz_core} ${hvi_fuzz_vallen}
+add_library(hvi_fuzz_readers STATIC ${hvi_fuzz_core} ${hvi_fuzz_vallen} ${HVI_VERSION_CPP}
                                     ${PROJECT_SOURCE_DIR}/sim/scene.cpp
                                     ${PROJECT_SOURCE_DIR}/dsp/records.cpp)
 target_compile_features(hvi_fuzz_readers PUBLIC cxx_std_20)
 target_compile_options(hvi_fuzz_readers PUBLIC ${hvi_fuzz_flags})
 target_include_directories(hvi_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(hvi_fuzz_readers PRIVATE
-                           HVI_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-                           HVI_VERSION="${PROJECT_VERSION}")
+                           HVI_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+add_dependencies(hvi_fuzz_readers hvi_version_stamp)
 target_link_libraries(hvi_fuzz_readers PUBLIC hvi_hdf5 hvi_opencv nlohmann_json::nlohmann_json
                       tomlplusplus::tomlplusplus fmt::fmt SQLite::SQLite3 PkgConfig::FLAC
                       pugixml::pugixml)

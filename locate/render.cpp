@@ -20,20 +20,76 @@ double nice_length(double target) {
   return 10.0 * p;
 }
 
-// The 95 % ellipse of a located point (semi-axes sqrt(5.991 lambda)), at least
-// min_mm long so a tight one still shows; nothing when the covariance is unusable.
-void draw_ellipse(plot::Figure& fig, const Summary& s, double min_mm, const cv::Scalar& bgr) {
+// The covariance ellipse of a located point at k sigma (k^2 = 5.991: 95 %), at
+// least min_mm long so a tight one still shows; nothing when the covariance is
+// unusable.
+void draw_ellipse(plot::Figure& fig, const Summary& s, double k, double min_mm,
+                  const cv::Scalar& bgr, bool dashed = false) {
   const double mm = 1e3;
   if (!s.covariance_ok || !std::isfinite(s.sigma_y_m) || !std::isfinite(s.sigma_z_m)) return;
   Eigen::Matrix2d c;
   c << s.sigma_y_m * s.sigma_y_m, s.cov_yz_m2, s.cov_yz_m2, s.sigma_z_m * s.sigma_z_m;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(c);
-  const double k95 = std::sqrt(5.991);
-  const double a = k95 * std::sqrt(std::max(es.eigenvalues()(1), 0.0)) * mm;
-  const double b = k95 * std::sqrt(std::max(es.eigenvalues()(0), 0.0)) * mm;
+  const double a = k * std::sqrt(std::max(es.eigenvalues()(1), 0.0)) * mm;
+  const double b = k * std::sqrt(std::max(es.eigenvalues()(0), 0.0)) * mm;
   const Eigen::Vector2d major = es.eigenvectors().col(1);
+  if (dashed) {
+    std::vector<double> xs, ys;
+    const double angle = std::atan2(major(1), major(0));
+    for (int i = 0; i <= 120; ++i) {
+      const double t = 2.0 * CV_PI * i / 120.0;
+      const double u = std::max(a, min_mm) * std::cos(t), v = std::max(b, min_mm) * std::sin(t);
+      xs.push_back(s.y_m * mm + u * std::cos(angle) - v * std::sin(angle));
+      ys.push_back(s.z_m * mm + u * std::sin(angle) + v * std::cos(angle));
+    }
+    fig.line(xs, ys, bgr, 2, true);
+    return;
+  }
   fig.ellipse(s.y_m * mm, s.z_m * mm, std::max(a, min_mm), std::max(b, min_mm),
               std::atan2(major(1), major(0)), bgr, 2);
+}
+
+constexpr double kSigma95 = 2.4477;  // sqrt(5.991): the 95 % level of a 2-D normal
+
+// The 95 % semi-major axis in mm (0 when unknown).
+double major_95_mm(const Summary& s) {
+  if (!s.covariance_ok || !std::isfinite(s.sigma_y_m) || !std::isfinite(s.sigma_z_m)) return 0.0;
+  const double tr = s.sigma_y_m * s.sigma_y_m + s.sigma_z_m * s.sigma_z_m;
+  const double det =
+      s.sigma_y_m * s.sigma_y_m * s.sigma_z_m * s.sigma_z_m - s.cov_yz_m2 * s.cov_yz_m2;
+  const double l1 = 0.5 * tr + std::sqrt(std::max(0.25 * tr * tr - det, 0.0));
+  return kSigma95 * std::sqrt(l1) * 1e3;
+}
+
+void draw_box(plot::Figure& fig, plot::Range y, plot::Range z, const cv::Scalar& bgr) {
+  const std::vector<double> xs{y.lo, y.hi, y.hi, y.lo, y.lo};
+  const std::vector<double> ys{z.lo, z.lo, z.hi, z.hi, z.lo};
+  fig.line(xs, ys, plot::colour::black, 3);
+  fig.line(xs, ys, bgr, 1);
+}
+
+// The part of the image inside [y, z] (mm) as a matrix, rows from z high to low,
+// with the data rectangle it covers; empty when none of it is inside.
+struct Crop {
+  cv::Mat values;
+  plot::Range y, z;
+};
+Crop crop_image(const Image& image, plot::Range y_mm, plot::Range z_mm) {
+  const Grid& g = image.grid;
+  const double mm = 1e3;
+  const int iy0 = std::max(0, static_cast<int>(std::floor((y_mm.lo / mm - g.y0_m) / g.pixel_m)));
+  const int iy1 = std::min(g.ny, static_cast<int>(std::ceil((y_mm.hi / mm - g.y0_m) / g.pixel_m)));
+  const int iz0 = std::max(0, static_cast<int>(std::floor((z_mm.lo / mm - g.z0_m) / g.pixel_m)));
+  const int iz1 = std::min(g.nz, static_cast<int>(std::ceil((z_mm.hi / mm - g.z0_m) / g.pixel_m)));
+  if (iy1 <= iy0 || iz1 <= iz0) return {};
+  Crop c;
+  c.values = cv::Mat(iz1 - iz0, iy1 - iy0, CV_64F);
+  for (int iz = iz0; iz < iz1; ++iz)
+    for (int iy = iy0; iy < iy1; ++iy)
+      c.values.at<double>(iz1 - 1 - iz, iy - iy0) = image.at(iy, iz);
+  c.y = {(g.y0_m + iy0 * g.pixel_m) * mm, (g.y0_m + iy1 * g.pixel_m) * mm};
+  c.z = {(g.z0_m + iz0 * g.pixel_m) * mm, (g.z0_m + iz1 * g.pixel_m) * mm};
+  return c;
 }
 
 }  // namespace
@@ -59,27 +115,57 @@ void render_events_png(const std::filesystem::path& path, const std::vector<Even
   fo.y_label = "z (mm)";
   fo.equal_aspect = true;
   fo.title = title;
+  fo.subtitle = fmt::format("{} located event{}; ellipses at 95 %", events.size(),
+                            events.size() == 1 ? "" : "s");
+  fo.legend_below = true;
   plot::Figure fig(xr, yr, fo);
   for (const Sensor& sn : sensors)
     fig.marker(sn.y_m * mm, sn.z_m * mm, plot::Marker::triangle, plot::colour::blue, 10, sn.id);
   const double px_mm = (xr.hi - xr.lo) / fo.width;
   for (const auto& e : events) {
-    draw_ellipse(fig, *e.summary, 2 * px_mm, plot::colour::orange);
+    draw_ellipse(fig, *e.summary, kSigma95, 2 * px_mm, plot::colour::orange);
     fig.marker(e.summary->y_m * mm, e.summary->z_m * mm, plot::Marker::circle, plot::colour::orange,
                6, std::to_string(e.number));
   }
-  fig.legend({{"sensor", plot::colour::blue}, {"event, 95% ellipse", plot::colour::orange}});
+  fig.legend({{"sensor", plot::colour::blue, false, plot::Marker::triangle},
+              {"event (number)", plot::colour::orange, false, plot::Marker::circle},
+              {"95% ellipse", plot::colour::orange}});
   const double bar = nice_length((xr.hi - xr.lo) / 6.0);
   fig.scale_bar(bar, fmt::format("{:g} mm", bar));
   fig.save_png(path);
+}
+
+MapExtent map_extent(const Summary& s, const std::vector<Sensor>& sensors,
+                     const RenderOptions& opt) {
+  const Grid& g = s.image.grid;
+  MapExtent e{g.y0_m, g.y0_m + g.ny * g.pixel_m, g.z0_m, g.z0_m + g.nz * g.pixel_m};
+  const double margin = 0.06 * std::max(e.y_hi_m - e.y_lo_m, e.z_hi_m - e.z_lo_m);
+  auto grow = [&](double y, double z) {
+    if (!std::isfinite(y) || !std::isfinite(z)) return;
+    if (y < e.y_lo_m || y > e.y_hi_m || z < e.z_lo_m || z > e.z_hi_m) {
+      e.y_lo_m = std::min(e.y_lo_m, y - margin), e.y_hi_m = std::max(e.y_hi_m, y + margin);
+      e.z_lo_m = std::min(e.z_lo_m, z - margin), e.z_hi_m = std::max(e.z_hi_m, z + margin);
+    }
+  };
+  for (const Sensor& sn : sensors) grow(sn.y_m, sn.z_m);
+  if (opt.true_y_m && opt.true_z_m) grow(*opt.true_y_m, *opt.true_z_m);
+  for (const Candidate& c : s.candidates) grow(c.y_m, c.z_m);
+  grow(s.y_m, s.z_m);
+  return e;
 }
 
 void render_png(const std::filesystem::path& path, const Summary& s,
                 const std::vector<Sensor>& sensors, const RenderOptions& opt) {
   const Grid& g = s.image.grid;
   const double mm = 1e3;
-  const plot::Range xr{g.y0_m * mm, (g.y0_m + g.ny * g.pixel_m) * mm};
-  const plot::Range yr{g.z0_m * mm, (g.z0_m + g.nz * g.pixel_m) * mm};
+  const bool have_true = opt.true_y_m && opt.true_z_m;
+  const plot::Range image_y{g.y0_m * mm, (g.y0_m + g.ny * g.pixel_m) * mm};
+  const plot::Range image_z{g.z0_m * mm, (g.z0_m + g.nz * g.pixel_m) * mm};
+  const MapExtent extent = map_extent(s, sensors, opt);
+  const double ylo = extent.y_lo_m, yhi = extent.y_hi_m, zlo = extent.z_lo_m, zhi = extent.z_hi_m;
+  const plot::Range xr{ylo * mm, yhi * mm};
+  const plot::Range yr{zlo * mm, zhi * mm};
+
   plot::FigureOptions fo;
   fo.width = opt.width_px;
   // Equal aspect: size the canvas to the region so the map fills it.
@@ -91,80 +177,99 @@ void render_png(const std::filesystem::path& path, const Summary& s,
   fo.y_label = "z (mm)";
   fo.equal_aspect = true;
   fo.colour_bar = true;
+  fo.legend_below = true;
   fo.colour_bar_label = s.fusion == Fusion::sum ? "pair likelihood, mean of pairs"
                                                 : "pair likelihood, product (normalised)";
   if (!opt.title.empty()) {
     fo.title = opt.title;
   } else {
-    fo.title =
-        fmt::format("impact at y = {:.2f} +- {:.2f} mm, z = {:.2f} +- {:.2f} mm, v = {:.0f} m/s{}",
-                    s.y_m * mm, s.sigma_y_m * mm, s.z_m * mm, s.sigma_z_m * mm, s.speed_m_s,
-                    s.speed_estimated ? " (fitted)" : "");
+    fo.title = fmt::format("impact at y = {:.2f} mm, z = {:.2f} mm, v = {:.0f} m/s{}", s.y_m * mm,
+                           s.z_m * mm, s.speed_m_s, s.speed_estimated ? " (fitted)" : "");
   }
+  fo.subtitle = fmt::format("1 sigma: {:.2f} mm in y, {:.2f} mm in z; ellipse at 95 %",
+                            s.sigma_y_m * mm, s.sigma_z_m * mm);
+  const double error_mm =
+      have_true ? std::hypot(s.y_m - *opt.true_y_m, s.z_m - *opt.true_z_m) * mm : 0.0;
+  if (have_true) fo.subtitle += fmt::format("; error {:.3g} mm from the true point", error_mm);
   plot::Figure fig(xr, yr, fo);
 
   // Rows from z max (row 0) down to z min.
   cv::Mat values(g.nz, g.ny, CV_64F);
   for (int iz = 0; iz < g.nz; ++iz)
     for (int iy = 0; iy < g.ny; ++iy) values.at<double>(g.nz - 1 - iz, iy) = s.image.at(iy, iz);
-  fig.heat_map(values, {0.0, 1.0}, cv::COLORMAP_VIRIDIS);
+  fig.heat_map(values, {0.0, 1.0}, cv::COLORMAP_VIRIDIS, image_y, image_z);
 
-  std::vector<std::string> outside;
-  auto inside = [&](double y, double z) { return fig.inside(y * mm, z * mm); };
+  // The zoom window: the 95 % ellipse, the true point and the image peak with
+  // room around them, never less than four image pixels.
+  const double cy = s.y_m * mm, cz = s.z_m * mm;
+  double half = std::max({1.4 * major_95_mm(s), 2.0 * g.pixel_m * mm, 0.5});
+  if (have_true)
+    half = std::max(
+        half, 1.3 * std::max(std::abs(*opt.true_y_m * mm - cy), std::abs(*opt.true_z_m * mm - cz)));
+  if (std::isfinite(s.image_peak.y_m))
+    half = std::max(half, 1.3 * std::max(std::abs(s.image_peak.y_m * mm - cy),
+                                         std::abs(s.image_peak.z_m * mm - cz)));
+  const plot::Range zoom_y{cy - half, cy + half}, zoom_z{cz - half, cz + half};
+  const bool zoomed = 2 * half < 0.25 * (xr.hi - xr.lo);
 
   for (const Sensor& sn : sensors) {
     const bool rejected = std::find(s.sensors_rejected.begin(), s.sensors_rejected.end(), sn.id) !=
                           s.sensors_rejected.end();
-    if (!inside(sn.y_m, sn.z_m)) {
-      outside.push_back("sensor " + sn.id);
-      continue;
-    }
     fig.marker(sn.y_m * mm, sn.z_m * mm, rejected ? plot::Marker::cross : plot::Marker::triangle,
                rejected ? plot::colour::red : plot::colour::white, 10,
                rejected ? sn.id + " (rejected)" : sn.id);
   }
-  for (std::size_t k = 1; k < s.candidates.size(); ++k) {
-    const Candidate& c = s.candidates[k];
-    if (inside(c.y_m, c.z_m))
-      fig.marker(c.y_m * mm, c.z_m * mm, plot::Marker::square, plot::colour::purple, 8,
-                 "other solution");
-    else
-      outside.push_back("other solution");
-  }
-  if (inside(s.image_peak.y_m, s.image_peak.z_m))
-    fig.marker(s.image_peak.y_m * mm, s.image_peak.z_m * mm, plot::Marker::cross,
+  for (std::size_t k = 1; k < s.candidates.size(); ++k)
+    fig.marker(s.candidates[k].y_m * mm, s.candidates[k].z_m * mm, plot::Marker::square,
+               plot::colour::purple, 8, "other solution");
+  auto draw_points = [&](plot::Figure& f, double px_mm, bool with_sigma) {
+    if (std::isfinite(s.image_peak.y_m))
+      f.marker(s.image_peak.y_m * mm, s.image_peak.z_m * mm, plot::Marker::cross,
                plot::colour::cyan, 9);
-  if (opt.true_y_m && opt.true_z_m) {
-    if (inside(*opt.true_y_m, *opt.true_z_m))
-      fig.marker(*opt.true_y_m * mm, *opt.true_z_m * mm, plot::Marker::star, plot::colour::green,
-                 10);
-    else
-      outside.push_back("true point");
-  }
-  if (inside(s.y_m, s.z_m)) {
+    if (have_true)
+      f.marker(*opt.true_y_m * mm, *opt.true_z_m * mm, plot::Marker::star, plot::colour::green, 10);
     // At least 2 px on screen: a 10-um ellipse on a 400-mm map must still show.
-    draw_ellipse(fig, s, 2 * (xr.hi - xr.lo) / opt.width_px, plot::colour::orange);
-    fig.marker(s.y_m * mm, s.z_m * mm, plot::Marker::circle, plot::colour::orange, 6);
-  } else {
-    outside.push_back("refined point");
-  }
+    draw_ellipse(f, s, kSigma95, 2 * px_mm, plot::colour::orange);
+    if (with_sigma) draw_ellipse(f, s, 1.0, px_mm, plot::colour::orange, true);
+    f.marker(cy, cz, plot::Marker::circle, plot::colour::orange, 6);
+  };
+  const double px_mm = (xr.hi - xr.lo) / fig.plot_area().width;
+  draw_points(fig, px_mm, false);
+  if (zoomed) draw_box(fig, zoom_y, zoom_z, plot::colour::white);
 
-  std::vector<std::pair<std::string, cv::Scalar>> legend = {
-      {"sensor", plot::colour::white},
-      {"image peak", plot::colour::cyan},
-      {"refined point, 95% ellipse", plot::colour::orange}};
-  if (opt.true_y_m && opt.true_z_m) legend.push_back({"true point", plot::colour::green});
-  if (!s.sensors_rejected.empty()) legend.push_back({"rejected sensor", plot::colour::red});
+  std::vector<plot::Figure::LegendEntry> legend = {
+      {"sensor", plot::colour::white, false, plot::Marker::triangle},
+      {"image peak", plot::colour::cyan, false, plot::Marker::cross},
+      {"refined point", plot::colour::orange, false, plot::Marker::circle},
+      {"95% ellipse", plot::colour::orange},
+      {"1-sigma ellipse (zoom)", plot::colour::orange, true}};
+  if (have_true) legend.push_back({"true point", plot::colour::green, false, plot::Marker::star});
+  if (!s.sensors_rejected.empty())
+    legend.push_back({"rejected sensor", plot::colour::red, false, plot::Marker::cross});
+  if (s.candidates.size() > 1)
+    legend.push_back({"other solution", plot::colour::purple, false, plot::Marker::square});
   fig.legend(legend);
   const double bar = nice_length((xr.hi - xr.lo) / 6.0);
   fig.scale_bar(bar, fmt::format("{:g} mm", bar));
-  if (!outside.empty()) {
-    std::string note = "outside the image: ";
-    for (std::size_t k = 0; k < outside.size(); ++k) note += (k ? ", " : "") + outside[k];
-    fig.text(xr.lo + 0.02 * (xr.hi - xr.lo), yr.hi - 0.04 * (yr.hi - yr.lo), note,
-             plot::colour::white, 0.5);
-  }
-  fig.save_png(path);
+  cv::Mat map = fig.render();
+
+  // The zoom panel beside the map, as tall as the map's plot.
+  plot::FigureOptions zo;
+  zo.width = 470;
+  zo.height = std::min(fo.height, 560);
+  zo.x_label = "y (mm)";
+  zo.y_label = "z (mm)";
+  zo.equal_aspect = true;
+  zo.title = "zoom on the refined point";
+  zo.subtitle = have_true ? fmt::format("error {:.3g} mm", error_mm)
+                          : fmt::format("95 % semi-axis {:.3g} mm", major_95_mm(s));
+  plot::Figure zoom(zoom_y, zoom_z, zo);
+  if (const Crop c = crop_image(s.image, zoom_y, zoom_z); !c.values.empty())
+    zoom.heat_map(c.values, {0.0, 1.0}, cv::COLORMAP_VIRIDIS, c.y, c.z);
+  draw_points(zoom, 2 * half / zoom.plot_area().width, true);
+  const double zbar = nice_length(2 * half / 5.0);
+  zoom.scale_bar(zbar, fmt::format("{:g} mm", zbar));
+  plot::save_png(path, plot::side_by_side({map, zoom.render()}));
 }
 
 }  // namespace hvi::locate

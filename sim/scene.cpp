@@ -743,6 +743,12 @@ Scene load_scene(const std::filesystem::path& path, const std::vector<std::strin
   Scene scene;
   scene.file = path;
   scene.name = path.stem().string();
+  scene.overrides = overrides;
+  {
+    std::ostringstream json;
+    json << toml::json_formatter{doc};
+    scene.as_run_json = json.str();
+  }
   // Defaults that no key names: an elastic near-free plate of the paper.
   scene.time.snapshot_interval_s = 0.0;
 

@@ -122,6 +122,10 @@ struct ImpactSpec {
 struct Scene {
   std::filesystem::path file;
   std::string name;
+  // Provenance: the --set overrides, and the deck after them as JSON (every
+  // key the file and the overrides name), for summary.json.
+  std::vector<std::string> overrides;
+  std::string as_run_json;
   ProjectileSpec projectile;
   TargetSpec target;
   ResolutionSpec resolution;

@@ -562,6 +562,10 @@ int InterruptGuard::exit_code() const {
 nlohmann::json SimulationSummary::to_json() const {
   nlohmann::json j;
   j["scene"] = scene;
+  j["scene_file"] = scene_file;
+  j["overrides"] = overrides;
+  if (!scene_as_run_json.empty())
+    j["scene_as_run"] = nlohmann::json::parse(scene_as_run_json, nullptr, false);
   j["effects"] = effects;
   j["warnings"] = warnings;
   j["steps"] = steps;
@@ -633,6 +637,9 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   out.solvers = model.solvers();
 
   out.scene = scene.name;
+  out.scene_file = scene.file.string();
+  out.overrides = scene.overrides;
+  out.scene_as_run_json = scene.as_run_json;
   out.effects = effects(scene);
   if (model.sph) out.particles = model.sph->size();
   if (model.fe) out.elements = model.fe->elements();

@@ -114,6 +114,9 @@ struct ComponentTiming {
 
 struct SimulationSummary {
   std::string scene;
+  std::string scene_file;
+  std::vector<std::string> overrides;
+  std::string scene_as_run_json;  // the deck after the overrides (Scene::as_run_json)
   std::vector<std::string> effects;
   // Degenerate setups the run went on with (summary.json "warnings", stderr),
   // e.g. a projectile too small for the particle spacing.

@@ -11,6 +11,7 @@
 #include "core/io.hpp"
 #include "core/material.hpp"
 #include "dsp/figures.hpp"
+#include "dsp/mode_split.hpp"
 
 namespace hvi::app {
 
@@ -26,6 +27,10 @@ nlohmann::json channel_json(const dsp::ChannelAnalysis& c) {
   j["peak_abs"] = c.peak_abs;
   if (!c.note.empty()) j["note"] = c.note;
   return j;
+}
+
+std::string fs_name(const std::string& path) {
+  return std::filesystem::path(path).filename().string();
 }
 
 }  // namespace
@@ -66,6 +71,11 @@ nlohmann::json write_analysis(const TraceSet& traces, const AnalysisRequest& req
       if (r && a0_max > 0.0) options.a0_earliest_s[g] = request.origin_s + *r / a0_max;
     }
   }
+  double s0_max = 0.0, a0_fastest = 0.0;
+  if (curves) {
+    for (const auto& p : curves->curve("S0")) s0_max = std::max(s0_max, p.group_m_s);
+    for (const auto& p : curves->curve("A0")) a0_fastest = std::max(a0_fastest, p.group_m_s);
+  }
   const dsp::Analysis analysis = dsp::analyze(traces, options);
   io::ensure_directory(out);
   const double f_max = std::min(2e6, 0.5 / traces.dt_s);
@@ -79,6 +89,8 @@ nlohmann::json write_analysis(const TraceSet& traces, const AnalysisRequest& req
   }
   nlohmann::json list = nlohmann::json::array();
   std::set<std::string> stems;
+  const dsp::SpectrumStyle style{.unit = request.unit, .log_amplitude = request.log_amplitude};
+  if (!request.unit.empty()) report["unit"] = request.unit;
   for (const auto& g : analysis.gauges) {
     nlohmann::json j = channel_json(g.raw);
     j["id"] = g.id;
@@ -101,7 +113,8 @@ nlohmann::json write_analysis(const TraceSet& traces, const AnalysisRequest& req
       j["A0"] = channel_json(*g.a0);
       dsp::save_spectrum_png(
           out / (stem + "_spectrum.png"), g.id + ": S0 and A0 amplitude spectra",
-          {{"S0 (top+bottom)/2", &g.s0->spectrum}, {"A0 (top-bottom)/2", &g.a0->spectrum}}, f_max);
+          {{"S0 (top+bottom)/2", &g.s0->spectrum}, {"A0 (top-bottom)/2", &g.a0->spectrum}}, f_max,
+          style);
       if (request.options.scalograms) {
         images["scalogram_S0"] = stem + "_S0_scalogram.png";
         images["scalogram_A0"] = stem + "_A0_scalogram.png";
@@ -112,7 +125,7 @@ nlohmann::json write_analysis(const TraceSet& traces, const AnalysisRequest& req
       }
     } else {
       dsp::save_spectrum_png(out / (stem + "_spectrum.png"), g.id + ": amplitude spectrum",
-                             {{g.id, &g.raw.spectrum}}, f_max);
+                             {{g.id, &g.raw.spectrum}}, f_max, style);
       if (request.options.scalograms) {
         images["scalogram"] = stem + "_scalogram.png";
         dsp::save_scalogram_png(out / (stem + "_scalogram.png"), g.id + ": Morlet scalogram",
@@ -124,6 +137,46 @@ nlohmann::json write_analysis(const TraceSet& traces, const AnalysisRequest& req
     list.push_back(std::move(j));
   }
   report["traces"] = std::move(list);
+
+  // The record section: the channel each gauge was picked on (S0 half of a pair).
+  const std::vector<dsp::ModePair> pairs = dsp::split_modes(traces);
+  std::vector<dsp::SectionTrace> section;
+  bool all_distances = true;
+  for (const auto& g : analysis.gauges) {
+    dsp::SectionTrace st;
+    st.label = g.s0 ? g.id + " S0" : g.id;
+    if (g.s0) {
+      for (const auto& p : pairs)
+        if (p.id == g.id) st.samples = &p.s0.samples;
+      st.pick_s = g.s0->arrival_s;
+    } else {
+      st.samples = &traces.find(g.channels.front())->samples;
+      st.pick_s = g.raw.arrival_s;
+    }
+    if (!st.samples) continue;
+    std::optional<double> r = request.distance_all_m;
+    if (auto it = request.distance_m.find(g.id); it != request.distance_m.end()) r = it->second;
+    st.distance_m = r;
+    all_distances = all_distances && r.has_value();
+    section.push_back(std::move(st));
+  }
+  dsp::SectionOptions so;
+  so.title = "record section: " + fs_name(request.source_label);
+  so.unit = request.unit;
+  so.origin_s = request.origin_s;
+  if (s0_max > 0.0) so.lines.push_back({"S0", s0_max});
+  if (a0_fastest > 0.0) so.lines.push_back({"A0", a0_fastest});
+  dsp::save_record_section_png(out / "waveforms.png", traces.t0_s, traces.dt_s, section, so);
+  report["images"] = {{"waveforms", "waveforms.png"}};
+  if (!curves)
+    report["dispersion_curves"] =
+        "not drawn: the plate is not known (give --material and --thickness)";
+  else if (!all_distances)
+    report["dispersion_curves"] =
+        "not drawn on every image: the source distance is not known (give --source Y,Z with "
+        "sensors, or --distance)";
+  else
+    report["dispersion_curves"] = "drawn";
   io::write_json(out / "analysis.json", report);
   return report;
 }

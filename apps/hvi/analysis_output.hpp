@@ -1,6 +1,7 @@
 #pragma once
-// Writes what `hvi analyze` writes (analysis.json and the spectrum and
-// scalogram PNGs) for a trace set; shared by `hvi analyze` and `hvi run`.
+// Writes what `hvi analyze` writes (analysis.json, waveforms.png and the
+// spectrum and scalogram PNGs) for a trace set; shared by `hvi analyze` and
+// `hvi run`.
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -20,6 +21,8 @@ struct AnalysisRequest {
   std::map<std::string, double> distance_m;  // per gauge id: source distance
   std::optional<double> distance_all_m;      // or one distance for every gauge
   double origin_s = 0.0;                     // time the source fired
+  std::string unit;                          // of the samples: "strain", "V"; empty: not stated
+  bool log_amplitude = false;                // spectra on a log amplitude axis
   dsp::AnalysisOptions options;
 };
 

@@ -40,6 +40,8 @@ struct AnalyzeArgs {
   std::string out;
   bool no_scalograms = false;
   bool force = false;
+  std::string unit;
+  bool log_amplitude = false;
 };
 
 // Two or three figures a gauge at ~0.1-0.3 s each: 128 gauges take about a minute.
@@ -58,6 +60,8 @@ int run_analyze(const AnalyzeArgs& a) {
   if (!a.material.empty()) request.material = a.material;
   request.thickness_m = a.thickness_m;
   request.origin_s = a.origin_s;
+  request.unit = a.unit.empty() ? sample_unit(a.traces) : a.unit;
+  request.log_amplitude = a.log_amplitude;
   if (a.distance_m > 0.0) request.distance_all_m = a.distance_m;
   if (!a.source.empty()) {
     const auto source = parse_pair(a.source, "--source");
@@ -76,7 +80,7 @@ int run_analyze(const AnalyzeArgs& a) {
   }
   request.options.pick.method = dsp::parse_pick_method(a.method);
   request.options.scalograms = !a.no_scalograms;
-  io::OutputDirectory out_dir(a.out, {"analysis.json"});
+  io::OutputDirectory out_dir(a.out, {"analysis.json", "waveforms.png"});
   const nlohmann::json report = write_analysis(traces, request, a.out);
   out_dir.finish();
   fmt::print("analysed {} gauges from {} -> {}\n", report["traces"].size(), a.traces,
@@ -108,6 +112,11 @@ Runner add_analyze(CLI::App& app) {
   cmd->add_option("--method", args->method,
                   "arrival picker: threshold-cfd, threshold-aic, aic, sta-lta, threshold, hinkley");
   cmd->add_flag("--no-scalograms", args->no_scalograms, "spectra only");
+  cmd->add_option("--unit", args->unit,
+                  "unit of the samples for the axes (default: V for a Vallen .tradb, strain for "
+                  "a simulation's gauges.h5, else not stated)");
+  cmd->add_flag("--log-amplitude", args->log_amplitude,
+                "spectra on a log amplitude axis (four decades): a weak mode next to a strong one");
   cmd->add_flag("--force", args->force, "analyse more than 128 gauges");
   cmd->add_option("--out", args->out, "output directory")->required();
   return [args] { return run_analyze(*args); };

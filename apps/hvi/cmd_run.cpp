@@ -85,6 +85,7 @@ int run_pipeline(const RunArgs& a) {
   request.source_label = (out / "traces.csv").string();
   request.material = scene.target.material.name;
   request.thickness_m = scene.target.thickness_m;
+  request.unit = "strain";
   for (const auto& s : sim_summary.sensors) {
     if (s.source == "none") continue;
     sensors.push_back({s.id, s.y_m, s.z_m});

@@ -18,5 +18,6 @@ Runner add_simulate(CLI::App& app);
 Runner add_run(CLI::App& app);
 Runner add_convert(CLI::App& app);
 Runner add_events(CLI::App& app);
+Runner add_materials(CLI::App& app);
 
 }  // namespace hvi::app

@@ -73,4 +73,10 @@ std::vector<Sensor> sensors_for(const std::string& sensors_option, const std::st
   return load_sensors(path);
 }
 
+std::string sample_unit(const std::string& traces_path) {
+  if (has_suffix(traces_path, ".tradb")) return "V";
+  if (fs::path(traces_path).filename() == "gauges.h5") return "strain";
+  return {};
+}
+
 }  // namespace hvi::app

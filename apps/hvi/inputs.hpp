@@ -26,4 +26,9 @@ std::optional<std::string> companion(const std::string& path, const char* ext);
 std::vector<Sensor> sensors_for(const std::string& sensors_option, const std::string& traces,
                                 const std::string& option, std::string* used = nullptr);
 
+// The unit of the samples as far as the file says: "V" for a Vallen .tradb
+// (the reader scales to volts), "strain" for a simulation's gauges.h5, else
+// empty (a traces CSV or HDF5 does not state it).
+std::string sample_unit(const std::string& traces_path);
+
 }  // namespace hvi::app

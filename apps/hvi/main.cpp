@@ -1,16 +1,51 @@
 // hvi: from a hypervelocity impact (simulated or measured) to a located spot.
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <fmt/core.h>
+#include <fmt/ranges.h>
 #include <glog/logging.h>
 
 #include "apps/hvi/commands.hpp"
 #include "core/error.hpp"
+#include "core/version.hpp"
+
+namespace {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// " (did you mean 'locate'?)" for a name within a third of its length of one command.
+std::string nearest_hint(const std::string& typed, const std::vector<std::string>& names) {
+  std::string best;
+  std::size_t best_distance = std::string::npos;
+  for (const auto& n : names)
+    if (const std::size_t d = edit_distance(typed, n); d < best_distance)
+      best = n, best_distance = d;
+  if (best.empty() || best_distance > std::max<std::size_t>(2, best.size() / 3)) return {};
+  return " (did you mean '" + best + "'?)";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   // Past a file-size limit (ulimit -f) the kernel would kill us with SIGXFSZ
@@ -23,7 +58,7 @@ int main(int argc, char** argv) {
   FLAGS_logtostderr = true;
   google::InitGoogleLogging(argv[0]);
   CLI::App app{"hvi: hypervelocity impact simulation, wave analysis and impact location"};
-  app.set_version_flag("--version", std::string("hvi ") + HVI_VERSION);
+  app.set_version_flag("--version", std::string("hvi ") + hvi::build_version());
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, hvi::app::Runner>> commands;
   auto add = [&](hvi::app::Runner (*make)(CLI::App&)) {
@@ -39,6 +74,15 @@ int main(int argc, char** argv) {
   add(hvi::app::add_run);
   add(hvi::app::add_convert);
   add(hvi::app::add_events);
+  add(hvi::app::add_materials);
+  // User materials, beside the built-in ones: `hvi --materials DIR ...` or
+  // `hvi <command> ... --materials DIR` (fallthrough), repeatable.
+  std::vector<std::string> material_dirs;
+  app.add_option("--materials", material_dirs,
+                 "a directory of user material files NAME.toml, searched before the built-in "
+                 "data/materials (also $HVI_MATERIALS_PATH, colon-separated)");
+  app.fallthrough();
+  for (auto* sub : app.get_subcommands({})) sub->fallthrough();
   // An empty value ("--region ''") would read as "not given": refuse it.
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -47,6 +91,16 @@ int main(int argc, char** argv) {
     if ((eq != std::string::npos && eq + 1 == arg.size()) ||
         (eq == std::string::npos && i + 1 < argc && argv[i + 1][0] == '\0')) {
       fmt::print(stderr, "hvi: error: {}: an empty value\n", arg.substr(0, eq));
+      return 2;
+    }
+  }
+  // An unknown command or a typo: name it and the nearest command.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (auto* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      fmt::print(stderr, "hvi: error: unknown command '{}'{}; the commands are {}\n", argv[1],
+                 nearest_hint(argv[1], names), fmt::join(names, ", "));
       return 2;
     }
   }
@@ -63,6 +117,18 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    if (!material_dirs.empty()) {
+      std::string path;
+      for (const auto& d : material_dirs) {
+        std::error_code ec;
+        if (!std::filesystem::is_directory(d, ec))
+          throw hvi::InputError("--materials", "'" + d + "' is not a directory");
+        path += (path.empty() ? "" : ":") + d;
+      }
+      if (const char* env = std::getenv("HVI_MATERIALS_PATH"); env && *env)
+        path += ":" + std::string(env);
+      ::setenv("HVI_MATERIALS_PATH", path.c_str(), 1);
+    }
     for (auto& [sub, run] : commands)
       if (sub->parsed()) return run();
     return 1;

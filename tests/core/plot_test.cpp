@@ -59,3 +59,64 @@ TEST(Plot, FigureSavesPng) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace hvi::plot;
+
+// Pixels that are not (nearly) white in a band of a picture.
+int ink(const cv::Mat& picture, int from_col, int to_col, int from_row, int to_row) {
+  int n = 0;
+  for (int r = from_row; r < to_row; ++r)
+    for (int c = from_col; c < to_col; ++c) {
+      const auto p = picture.at<cv::Vec3b>(r, c);
+      n += p[0] + p[1] + p[2] < 700;
+    }
+  return n;
+}
+
+TEST(Plot, WideTickLabelsWidenTheLeftMargin) {
+  // "1.5e-10" beside a rotated y label: the margin grows instead of cutting it.
+  const Figure narrow({0, 1}, {0, 1}, {.y_label = "strain"});
+  const Figure wide({0, 1}, {0, 1.6e-10}, {.y_label = "strain"});
+  EXPECT_GT(wide.plot_area().x, narrow.plot_area().x);
+  EXPECT_GE(wide.plot_area().x, 52 + 60);  // the label "1.5e-10" is about 60 px at this size
+}
+
+TEST(Plot, MarkerLabelsFlipRatherThanLeaveTheCanvas) {
+  Figure fig({0, 1}, {0, 1}, {});
+  fig.marker(1.0, 0.5, Marker::triangle, colour::blue, 10, "a long sensor label");
+  const cv::Mat picture = fig.render();
+  // Beyond the marker (10 px into the 30-px right margin) there is no ink
+  // beside the plot: the label went to the left instead of off the canvas.
+  const cv::Rect area = fig.plot_area();
+  EXPECT_EQ(ink(picture, picture.cols - 18, picture.cols, area.y, area.y + area.height), 0);
+}
+
+TEST(Plot, LegendBelowKeepsThePlotClear) {
+  FigureOptions below;
+  below.legend_below = true;
+  Figure with_strip({0, 1}, {0, 1}, below);
+  Figure inside({0, 1}, {0, 1}, {});
+  for (Figure* f : {&with_strip, &inside}) f->legend({{"a fairly long legend entry", colour::red}});
+  const cv::Mat a = with_strip.render(), b = inside.render();
+  EXPECT_GT(a.rows, below.height);
+  EXPECT_EQ(b.rows, FigureOptions{}.height);
+  // Inside, the legend box covers the top right of the plot; below, that stays clear.
+  const cv::Rect corner(with_strip.plot_area().x + with_strip.plot_area().width - 200,
+                        with_strip.plot_area().y + 4, 190, 30);
+  cv::Mat ga, gb;
+  cv::cvtColor(a(corner), ga, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(b(corner), gb, cv::COLOR_BGR2GRAY);
+  EXPECT_GT(cv::countNonZero(gb < 100), cv::countNonZero(ga < 100) + 50);
+}
+
+TEST(Plot, SideBySidePadsToOneHeight) {
+  const cv::Mat a(100, 40, CV_8UC3, colour::black), b(60, 30, CV_8UC3, colour::black);
+  const cv::Mat both = side_by_side({a, b});
+  EXPECT_EQ(both.rows, 100);
+  EXPECT_EQ(both.cols, 70);
+  EXPECT_EQ(both.at<cv::Vec3b>(90, 50), cv::Vec3b(255, 255, 255));
+}
+
+}  // namespace
