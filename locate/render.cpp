@@ -186,8 +186,11 @@ void render_png(const std::filesystem::path& path, const Summary& s,
     fo.title = fmt::format("impact at y = {:.2f} mm, z = {:.2f} mm, v = {:.0f} m/s{}", s.y_m * mm,
                            s.z_m * mm, s.speed_m_s, s.speed_estimated ? " (fitted)" : "");
   }
-  fo.subtitle = fmt::format("1 sigma: {:.2f} mm in y, {:.2f} mm in z; ellipse at 95 %",
-                            s.sigma_y_m * mm, s.sigma_z_m * mm);
+  const bool have_sigma = major_95_mm(s) > 0.0;
+  fo.subtitle = have_sigma
+                    ? fmt::format("1 sigma: {:.2f} mm in y, {:.2f} mm in z; ellipse at 95 %",
+                                  s.sigma_y_m * mm, s.sigma_z_m * mm)
+                    : std::string("uncertainty not determined (see the warnings in the JSON)");
   const double error_mm =
       have_true ? std::hypot(s.y_m - *opt.true_y_m, s.z_m - *opt.true_z_m) * mm : 0.0;
   if (have_true) fo.subtitle += fmt::format("; error {:.3g} mm from the true point", error_mm);
@@ -261,8 +264,9 @@ void render_png(const std::filesystem::path& path, const Summary& s,
   zo.y_label = "z (mm)";
   zo.equal_aspect = true;
   zo.title = "zoom on the refined point";
-  zo.subtitle = have_true ? fmt::format("error {:.3g} mm", error_mm)
-                          : fmt::format("95 % semi-axis {:.3g} mm", major_95_mm(s));
+  zo.subtitle = have_true    ? fmt::format("error {:.3g} mm", error_mm)
+                : have_sigma ? fmt::format("95 % semi-major axis {:.3g} mm", major_95_mm(s))
+                             : std::string("no ellipse: uncertainty not determined");
   plot::Figure zoom(zoom_y, zoom_z, zo);
   if (const Crop c = crop_image(s.image, zoom_y, zoom_z); !c.values.empty())
     zoom.heat_map(c.values, {0.0, 1.0}, cv::COLORMAP_VIRIDIS, c.y, c.z);

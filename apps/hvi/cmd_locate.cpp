@@ -19,6 +19,8 @@
 #include "core/error.hpp"
 #include "core/io.hpp"
 #include "core/output_dir.hpp"
+#include "dsp/figures.hpp"
+#include "dsp/mode_split.hpp"
 #include "dsp/pickers.hpp"
 #include "locate/locator.hpp"
 #include "locate/render.hpp"
@@ -137,10 +139,11 @@ Runner add_locate(CLI::App& app) {
     dsp::PickOptions po = pick_options(a->pick);
     po.screen_s0 = true;
     std::vector<Arrival> arrivals;
+    std::optional<TraceSet> traces;
     if (!a->traces.empty()) {
-      const TraceSet traces = load_traces(a->traces, a->trai);
-      io::check_traces_match_sensors(traces, sensors, a->traces);
-      arrivals = dsp::pick_arrivals(traces, po);
+      traces = load_traces(a->traces, a->trai);
+      io::check_traces_match_sensors(*traces, sensors, a->traces);
+      arrivals = dsp::pick_arrivals(*traces, po);
       opt.arrivals_where = a->traces + " (picked)";
     } else {
       arrivals = io::read_arrivals(a->arrivals);
@@ -148,7 +151,8 @@ Runner add_locate(CLI::App& app) {
     }
     const locate::Summary s = locate::locate(sensors, arrivals, opt);
 
-    io::OutputDirectory out_dir(a->out, {"location.json", "image.png", "arrivals.csv"});
+    io::OutputDirectory out_dir(a->out,
+                                {"location.json", "image.png", "arrivals.csv", "waveforms.png"});
     const std::filesystem::path dir(a->out);
     if (!a->traces.empty()) io::write_arrivals(dir / "arrivals.csv", arrivals);
     nlohmann::json j = locate::to_json(s);
@@ -160,6 +164,30 @@ Runner add_locate(CLI::App& app) {
     ro.true_y_m = a->true_y;
     ro.true_z_m = a->true_z;
     locate::render_png(dir / "image.png", s, sensors, ro);
+    if (traces) {
+      // The record section of what was picked, at the distances from the located
+      // point, with the located speed's line from the fitted origin time.
+      const TraceSet picked = dsp::first_arrival_channels(*traces);
+      std::vector<dsp::SectionTrace> section;
+      for (const Trace& t : picked.traces) {
+        dsp::SectionTrace st{t.id, &t.samples, std::nullopt, std::nullopt};
+        for (const Sensor& sn : sensors)
+          if (sn.id == t.id) st.distance_m = std::hypot(sn.y_m - s.y_m, sn.z_m - s.z_m);
+        for (const Arrival& ar : arrivals)
+          if (ar.id == t.id) st.pick_s = ar.arrival_s;
+        section.push_back(std::move(st));
+      }
+      dsp::SectionOptions so;
+      so.title = "record section: " + std::filesystem::path(a->traces).filename().string() +
+                 ", distances from the located point";
+      so.unit = sample_unit(a->traces);
+      so.origin_s = s.t0_s;
+      so.lines.push_back({"located speed", s.speed_m_s});
+      dsp::save_record_section_png(dir / "waveforms.png", picked.t0_s, picked.dt_s, section, so);
+      j["images"] = {{"location", "image.png"}, {"waveforms", "waveforms.png"}};
+    } else {
+      j["images"] = {{"location", "image.png"}};
+    }
     io::write_json(dir / "location.json", j);
     out_dir.finish();
     for (const auto& w : s.warnings) fmt::print(stderr, "hvi locate: warning: {}\n", w);

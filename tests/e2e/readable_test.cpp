@@ -103,6 +103,24 @@ TEST_F(Cli, JsonOutputsRecordVersionCommandLineAndTheSceneAsRun) {
   EXPECT_EQ(output_of("--version", dir_).rfind("hvi 0.1.0", 0), 0u);
 }
 
+TEST_F(Cli, LocateFromTracesDrawsWhatItPicked) {
+  const fs::path out = dir_ / "loc";
+  ASSERT_EQ(run("locate --sensors " + data("traces/example/sensors.csv") + " --traces " +
+                data("traces/example/traces.csv") + " --speed 5585 --out " + out.string())
+                .code,
+            0);
+  EXPECT_EQ(json_of(out / "location.json")["images"]["waveforms"], "waveforms.png");
+  const cv::Mat section = cv::imread((out / "waveforms.png").string());
+  ASSERT_FALSE(section.empty());
+  // From arrivals there is no record to draw.
+  const fs::path plain = dir_ / "plain";
+  ASSERT_EQ(run("locate --sensors " + data("arrivals/sensors.csv") + " --arrivals " +
+                data("arrivals/example.csv") + " --speed 5585 --out " + plain.string())
+                .code,
+            0);
+  EXPECT_FALSE(fs::exists(plain / "waveforms.png"));
+}
+
 TEST_F(Cli, UnknownCommandNamesTheNearest) {
   expect_bad_input("lcoate --help", "did you mean 'locate'");
   expect_bad_input("frobnicate", "unknown command 'frobnicate'");
