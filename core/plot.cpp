@@ -351,9 +351,9 @@ void legend_swatch(cv::Mat& img, cv::Point from, const Figure::LegendEntry& e) {
   }
   // A light colour gets a dark edge, or it would vanish on the white strip.
   const bool light = e.bgr[0] + e.bgr[1] + e.bgr[2] > 600;
+  if (light) cv::line(img, from, from + cv::Point(28, 0), {60, 60, 60}, 5, cv::LINE_AA);
   for (int x = 0; x < 28; x += e.dashed ? 10 : 28) {
     const cv::Point a = from + cv::Point(x, 0), b = from + cv::Point(e.dashed ? x + 6 : 28, 0);
-    if (light) cv::line(img, a, b, {60, 60, 60}, 5, cv::LINE_AA);
     cv::line(img, a, b, e.bgr, 3, cv::LINE_AA);
   }
 }
