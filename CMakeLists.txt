@@ -25,6 +25,33 @@ include(cmake/HviOptions.cmake)
 include(cmake/HviDependencies.cmake)
 include(cmake/HviVersion.cmake)
 
+# The Python module (python/, docs/python.md). AUTO (the default): built when pybind11 and
+# NumPy are found for /usr/bin/python3, looked for again at every configure; never with the
+# sanitizers or without the command (scripts/test.sh's sanitizer build passes -DHVI_APPS=OFF),
+# whose tests it reuses. ON insists (an error if it cannot be built), OFF leaves it out.
+set(HVI_PYTHON AUTO CACHE STRING "Build the hvi Python module into <build>/python: AUTO, ON or OFF")
+set_property(CACHE HVI_PYTHON PROPERTY STRINGS AUTO ON OFF)
+set(hvi_python OFF)
+if(HVI_PYTHON STREQUAL "AUTO")
+  if(HVI_APPS AND NOT HVI_SANITIZE AND NOT HVI_FUZZ)
+    include(python/HviPython.cmake)
+    set(hvi_python ${hvi_python_found})
+  endif()
+elseif(HVI_PYTHON)
+  if(NOT HVI_APPS OR HVI_SANITIZE)
+    message(FATAL_ERROR "HVI_PYTHON=ON needs HVI_APPS=ON and HVI_SANITIZE=OFF")
+  endif()
+  include(python/HviPython.cmake)
+  if(NOT hvi_python_found)
+    message(FATAL_ERROR "HVI_PYTHON=ON: ${hvi_python_missing}")
+  endif()
+  set(hvi_python ON)
+endif()
+if(hvi_python)
+  # The module is a shared object that links the static libraries.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 option(HVI_FUZZ "Build only the libFuzzer targets of fuzz/ (needs clang; scripts/fuzz.sh)" OFF)
 if(HVI_FUZZ)
   add_subdirectory(fuzz)
@@ -38,6 +65,9 @@ add_subdirectory(vallen)
 add_subdirectory(sim)
 if(HVI_APPS)
   add_subdirectory(apps)
+endif()
+if(hvi_python)
+  add_subdirectory(python)
 endif()
 
 enable_testing()

@@ -7,6 +7,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libtomlplusplus-dev
   nlohmann-json3-dev libfmt-dev libsqlite3-dev libflac-dev libpugixml-dev ccache
   clang libclang-rt-14-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
   paraview python3-paraview python3-h5py xvfb
 )
 missing=()

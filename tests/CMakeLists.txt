@@ -68,3 +68,14 @@ if(HVI_APPS)
   endif()
   set_tests_properties(ParaView.Xdmf PROPERTIES LABELS paraview TIMEOUT 300)
 endif()
+
+# The Python module's tests (tests/python, pytest): one ctest entry, label "python",
+# with the package from this build tree and the command beside it (the tests
+# compare the two).
+if(hvi_python)
+  add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/python
+                               -q -p no:cacheprovider
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python PROPERTIES LABELS python TIMEOUT 600 ENVIRONMENT
+                       "PYTHONPATH=${CMAKE_BINARY_DIR}/python;HVI_EXE=$<TARGET_FILE:hvi>;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
+endif()
