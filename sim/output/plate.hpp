@@ -4,15 +4,19 @@
 // unstructured mesh written once, snapshots/plate_mesh.h5, one HDF5 file per
 // snapshot, snapshots/plate_NNNNN.h5, and plate.xdmf, a temporal collection of
 // Hexahedron grids rewritten atomically after each snapshot.
-// plate_mesh.h5: /position_m [N,3] (undeformed node positions),
-//   /hexahedron int64 [E,8] (mesh node indices, VTK order: fe::Grid::hexahedron),
-//   /grid_node int64 [N] (fe::Grid::node index of each mesh node),
-//   /grid_element int64 [E,3] (i, j, k of each element).
-// plate_NNNNN.h5: node fields /displacement_m, /velocity_m_s [N,3] (v_{n+1/2},
-//   half a step behind); cell fields at each element's centroid /strain_yy,
-//   /strain_zz, /strain_yz (in-plane small strain, tensor shear), /von_mises_pa
-//   (2 G sqrt(3/2 e':e') of the centroid's deviatoric strain e') [E];
-//   attribute time_s. Only the modelled part of a symmetric scene is written.
+// Single precision for viewing (the exact gauge histories are in gauges.h5),
+// chunked and gzip-compressed (byte shuffle, level 1; ParaView reads it as is);
+// XDMF Precision="4". No dataset carries HDF5 time stamps (byte-reproducible).
+// plate_mesh.h5: /position_m float32 [N,3] (undeformed node positions),
+//   /hexahedron int32 [E,8] (mesh node indices, VTK order: fe::Grid::hexahedron),
+//   /grid_node int32 [N] (fe::Grid::node index of each mesh node),
+//   /grid_element int32 [E,3] (i, j, k of each element).
+// plate_NNNNN.h5: float32 node fields /displacement_m, /velocity_m_s [N,3]
+//   (v_{n+1/2}, half a step behind); float32 cell fields at each element's
+//   centroid /strain_yy, /strain_zz, /strain_yz (in-plane small strain, tensor
+//   shear), /von_mises_pa (2 G sqrt(3/2 e':e') of the centroid's deviatoric
+//   strain e') [E]; attribute time_s (float64). Only the modelled part of a
+//   symmetric scene is written.
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -27,14 +31,15 @@ class Solver;
 namespace hvi::sim::output {
 
 struct PlateMesh {
-  std::vector<std::int64_t> grid_node;     // [N] grid node of each mesh node
-  std::vector<std::int64_t> grid_element;  // [E,3] i, j, k
-  std::vector<std::int64_t> hexahedron;    // [E,8] mesh node indices
+  std::vector<std::int32_t> grid_node;     // [N] grid node of each mesh node
+  std::vector<std::int32_t> grid_element;  // [E,3] i, j, k
+  std::vector<std::int32_t> hexahedron;    // [E,8] mesh node indices
   std::size_t nodes() const { return grid_node.size(); }
   std::size_t elements() const { return grid_element.size() / 3; }
 };
 
 // The elements outside the grid's cut-out and the nodes they use (in grid order).
+// Throws std::length_error for a grid whose node numbers do not fit int32.
 PlateMesh plate_mesh(const fe::Grid& g);
 
 // Small strain (xx, yy, zz, yz, xz, xy; tensor shear) at the centroid of element

@@ -9,7 +9,9 @@ Two halves in one file:
     default reader for .xdmf (OpenDataFile: the Xdmf3 "XDMF Reader") and with
     the legacy XDMFReader, updates the pipeline at the last snapshot and
     checks points, cells, cell types, hexahedron volumes, times and field
-    values against expected.json. No rendering.
+    values against expected.json. No rendering. The plate files are float32 /
+    int32, chunked and gzipped (docs/simulate.md): the driver checks that they
+    are, so the readers are shown to read them so.
 
   /usr/bin/python3 tests/paraview/check_xdmf.py --hvi build/release/bin/hvi \
       --pvpython pvpython --scene data/scenes/default.toml --out /tmp/pv_check
@@ -38,6 +40,17 @@ def close(a, b, what):
 
 
 # ----------------------------------------------------------------- driver (h5py)
+
+
+def check_plate_storage(f, types):
+    # float32 / int32, byte shuffle + gzip (sim/output/plate.hpp).
+    for name, dtype in types.items():
+        d = f[name]
+        if d.dtype != dtype or d.dtype.byteorder not in ("<", "="):
+            fail(f"{f.filename}:/{name} is {d.dtype.str}, expected little-endian {dtype}")
+        if d.chunks is None or d.compression != "gzip" or not d.shuffle:
+            fail(f"{f.filename}:/{name}: chunks {d.chunks}, compression {d.compression}, "
+                 f"shuffle {d.shuffle}; expected chunked, shuffled and gzipped")
 
 
 def expectations(out):
@@ -73,12 +86,17 @@ def expectations(out):
         if not np.array_equal(f["connectivity"][:], np.arange(pos.shape[0])):
             fail("particles: /connectivity is not 0..N-1")
     with h5py.File(os.path.join(snaps, "plate_mesh.h5")) as m:
+        check_plate_storage(m, {"position_m": "float32", "hexahedron": "int32",
+                                "grid_node": "int32", "grid_element": "int32"})
         xyz = m["position_m"][:]
         hexes = m["hexahedron"][:]
         ijk = m["grid_element"][:]
     with h5py.File(os.path.join(snaps, plates[-1])) as f:
         if abs(float(f.attrs["time_s"]) - times[-1]) > 0:
             fail("plate and particle snapshots at different times")
+        check_plate_storage(f, {k: "float32" for k in (
+            "displacement_m", "velocity_m_s", "strain_yy", "strain_zz", "strain_yz",
+            "von_mises_pa")})
         u = f["displacement_m"][:]
         vm = f["von_mises_pa"][:]
         node = int(np.argmax(np.linalg.norm(u, axis=1)))
@@ -86,11 +104,12 @@ def expectations(out):
         if not (np.linalg.norm(u[node]) > 0 and vm[cell] > 0):
             fail("the plate has not moved at the last snapshot: nothing to compare")
         # Element size from the mesh (uniform grid): the volume each hexahedron must have.
-        h = [float(np.min(np.diff(np.unique(xyz[:, d])))) for d in range(3)]
+        h = [float(np.min(np.diff(np.unique(xyz[:, d].astype(np.float64))))) for d in range(3)]
         exp["plate"] = {
             "nodes": int(xyz.shape[0]),
             "cells": int(hexes.shape[0]),
             "element_volume_m3": h[0] * h[1] * h[2],
+            "element_size_min_m": min(h),
             "node": node,
             "node_position_m": xyz[node].tolist(),
             "displacement_m": u[node].tolist(),
@@ -198,19 +217,25 @@ def check_hexahedra(d, e, what):
     import numpy as np
     from vtk.util.numpy_support import vtk_to_numpy
 
-    pts = vtk_to_numpy(d.GetPoints().GetData())
+    # The positions are float32 (rounded by up to eps/2 of the largest coordinate):
+    # the tolerances are that rounding's, far below what a wrong order gives.
+    raw = vtk_to_numpy(d.GetPoints().GetData())
+    eps = float(np.finfo(raw.dtype).eps)
+    pts = raw.astype(np.float64)
     conn = vtk_to_numpy(d.GetCells().GetConnectivityArray()).reshape(-1, 8)
     p = pts[conn]  # [E, 8, 3]
     e1, e3, e4 = p[:, 1] - p[:, 0], p[:, 3] - p[:, 0], p[:, 4] - p[:, 0]
     vol = np.einsum("ij,ij->i", e1, np.cross(e3, e4))
     v0 = e["element_volume_m3"]
-    lo, hi = float(vol.min()), float(vol.max())
-    if not (abs(lo - v0) <= 1e-6 * v0 and abs(hi - v0) <= 1e-6 * v0):
-        fail(f"{what}: hexahedron volumes in [{lo:.6g}, {hi:.6g}] m^3, expected {v0:.6g}")
-    corner = {2: e1 + e3, 5: e1 + e4, 6: e1 + e3 + e4, 7: e3 + e4}
     scale = float(np.abs(pts).max())
+    rel = 1e-9 + 4.0 * eps * scale / e["element_size_min_m"]  # 3 edges and v0's own
+    lo, hi = float(vol.min()), float(vol.max())
+    if not (abs(lo - v0) <= rel * v0 and abs(hi - v0) <= rel * v0):
+        fail(f"{what}: hexahedron volumes in [{lo:.6g}, {hi:.6g}] m^3, expected {v0:.6g} "
+             f"(to {rel:.1e})")
+    corner = {2: e1 + e3, 5: e1 + e4, 6: e1 + e3 + e4, 7: e3 + e4}
     for c, off in corner.items():
-        if float(np.abs(p[:, c] - p[:, 0] - off).max()) > 1e-9 * scale:
+        if float(np.abs(p[:, c] - p[:, 0] - off).max()) > 4.0 * eps * scale:
             fail(f"{what}: hexahedron corner {c} is not where VTK's order puts it")
 
 
