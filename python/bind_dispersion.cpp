@@ -1,8 +1,8 @@
 // Rayleigh-Lamb dispersion curves: hvi.dispersion() takes what `hvi dispersion`
 // takes (a material name or both bulk speeds, the thickness, the band, the
-// modes) and is bounded and checked the same way, so a slip such as a
-// thickness in millimetres is a ValueError, not minutes of root finding.
-#include <cmath>
+// modes) and is bounded and checked by the same library rule
+// (dsp/dispersion_request.hpp), so a slip such as a thickness in millimetres is
+// a ValueError, not minutes of root finding.
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,104 +12,33 @@
 
 #include "core/error.hpp"
 #include "core/material.hpp"
-#include "dsp/dispersion.hpp"
+#include "dsp/dispersion_request.hpp"
 #include "python/convert.hpp"
 
 namespace hvi::python {
 
 namespace {
 
-// The command's work bounds (apps/hvi/cmd_dispersion.cpp, with the timings there).
-constexpr double kMaxFd_hz_m = 1e5;
-constexpr double kMaxFdOverCt = kMaxFd_hz_m / 3100.0;
-constexpr double kMinFd_hz_m = 1e-4;
-constexpr std::size_t kMaxPoints = 200'000;
-
-std::string strip(const std::string& what, const std::string& prefix) {
-  return what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;
-}
+// How the request's checks (dsp/dispersion_request.hpp, the command's) name the arguments.
+const dsp::DispersionOptionNames kNames{"material", "cl_m_s", "ct_m_s", "thickness_m", "f_min_hz",
+                                        "f_max_hz", "points", "modes",  "force=True"};
 
 dsp::DispersionCurves dispersion(const std::optional<std::string>& material, double thickness_m,
                                  double f_min_hz, double f_max_hz, std::size_t points,
                                  std::optional<double> cl_m_s, std::optional<double> ct_m_s,
                                  const std::vector<std::string>& modes, bool force) {
-  dsp::PlateElastic plate;
-  plate.thickness_m = thickness_m;
-  const bool speeds = cl_m_s || ct_m_s;
-  if (material && speeds)
-    throw InputError("material", "give a material or cl_m_s and ct_m_s, not both");
-  if (material) {
-    const Material mat = load_material(*material);
-    plate.cl_m_s = mat.longitudinal_speed_m_s();
-    plate.ct_m_s = mat.shear_speed_m_s();
-  } else if (cl_m_s && ct_m_s) {
-    plate.cl_m_s = *cl_m_s;
-    plate.ct_m_s = *ct_m_s;
-  } else if (cl_m_s) {
-    throw InputError("ct_m_s", "required with cl_m_s (shear speed in m/s)");
-  } else if (ct_m_s) {
-    throw InputError("cl_m_s", "required with ct_m_s (longitudinal speed in m/s)");
-  } else {
-    throw InputError("material", "required (or give both cl_m_s and ct_m_s)");
-  }
-  if (!std::isfinite(thickness_m) || !(thickness_m > 0.0))
-    throw InputError("thickness_m", fmt::format("must be positive (m), got {}", thickness_m));
-  if (thickness_m > 0.1)
-    throw InputError("thickness_m",
-                     fmt::format("a thin plate is at most 0.1 m thick, got {} m (the value is in "
-                                 "metres: 0.002 for 2 mm)",
-                                 thickness_m));
-  if (!std::isfinite(f_min_hz) || !(f_min_hz > 0.0))
-    throw InputError("f_min_hz",
-                     fmt::format("must be a positive frequency (Hz), got {}", f_min_hz));
-  if (!std::isfinite(f_max_hz) || !(f_max_hz > f_min_hz))
-    throw InputError("f_max_hz",
-                     fmt::format("must exceed f_min_hz ({} Hz), got {}", f_min_hz, f_max_hz));
-  if (points < 2 || points > 10'000'000)
-    throw InputError("points", fmt::format("must be in [2, 1e7], got {}", points));
-  if (!force && points > kMaxPoints)
-    throw InputError("points",
-                     fmt::format("{} points would take minutes (about {:.0f} s); "
-                                 "at most {} without force=True",
-                                 points, 1.9e-5 * static_cast<double>(points), kMaxPoints));
-  if (!force && f_max_hz * thickness_m > kMaxFd_hz_m)
-    throw InputError("f_max_hz", fmt::format("f_max x thickness = {:.4g} MHz mm has hundreds of "
-                                             "modes and would run for minutes; at most {:g} MHz "
-                                             "mm without force=True",
-                                             f_max_hz * thickness_m * 1e-3, kMaxFd_hz_m * 1e-3));
-  if (f_min_hz * thickness_m < kMinFd_hz_m)
-    throw InputError("f_min_hz", fmt::format("f_min x thickness = {:.3g} Hz mm; the roots are "
-                                             "degenerate below {:g} Hz mm (raise f_min_hz)",
-                                             f_min_hz * thickness_m * 1e3, kMinFd_hz_m * 1e3));
-  if (speeds) {
-    if (!(plate.cl_m_s <= 1e5 && plate.ct_m_s <= 1e5))
-      throw InputError("cl_m_s/ct_m_s",
-                       "bulk speeds of a solid are below 1e5 m/s (diamond: 18000)");
-    if (!(plate.ct_m_s >= plate.cl_m_s / 100.0))
-      throw InputError("ct_m_s", "below cl_m_s / 100 (a Poisson ratio above 0.49995): no solid");
-    try {
-      dsp::validate_plate(plate);
-    } catch (const InputError& e) {
-      throw InputError("cl_m_s/ct_m_s", strip(e.what(), "plate: "));
-    }
-  }
-  if (!force && f_max_hz * thickness_m / plate.ct_m_s > kMaxFdOverCt)
-    throw InputError(speeds ? "ct_m_s" : "material",
-                     fmt::format("f_max x thickness / cT = {:.3g} shear half-wavelengths has "
-                                 "hundreds of modes and would run for minutes; at most {:.3g} "
-                                 "without force=True",
-                                 f_max_hz * thickness_m / plate.ct_m_s, kMaxFdOverCt));
-  dsp::DispersionOptions options;
-  options.f_min_hz = f_min_hz;
-  options.f_max_hz = f_max_hz;
-  options.n_freq = points;
-  options.modes = modes;
-  try {
-    py::gil_scoped_release release;
-    return dsp::rayleigh_lamb(plate, options);
-  } catch (const InputError& e) {  // only the mode list is left unchecked here
-    throw InputError("modes", strip(e.what(), "dispersion options: "));
-  }
+  dsp::DispersionRequest r;
+  r.material = material;
+  r.cl_m_s = cl_m_s;
+  r.ct_m_s = ct_m_s;
+  r.thickness_m = thickness_m;
+  r.f_min_hz = f_min_hz;
+  r.f_max_hz = f_max_hz;
+  r.points = points;
+  r.modes = modes;
+  r.force = force;
+  py::gil_scoped_release release;
+  return dsp::dispersion_curves(r, kNames);
 }
 
 py::object mode_array(const std::vector<std::string>& names) {
@@ -207,9 +136,11 @@ propagate).)")
       });
 
   m.def("dispersion", &dispersion, py::arg("material") = py::none(), py::kw_only(),
-        py::arg("thickness_m"), py::arg("f_min_hz") = 1e3, py::arg("f_max_hz") = 2e6,
-        py::arg("points") = 500, py::arg("cl_m_s") = py::none(), py::arg("ct_m_s") = py::none(),
-        py::arg("modes") = dsp::DispersionOptions{}.modes, py::arg("force") = false,
+        py::arg("thickness_m"), py::arg("f_min_hz") = dsp::DispersionRequest{}.f_min_hz,
+        py::arg("f_max_hz") = dsp::DispersionRequest{}.f_max_hz,
+        py::arg("points") = dsp::DispersionRequest{}.points, py::arg("cl_m_s") = py::none(),
+        py::arg("ct_m_s") = py::none(), py::arg("modes") = dsp::DispersionRequest{}.modes,
+        py::arg("force") = false,
         R"(Rayleigh-Lamb phase and group velocity of a free plate, as `hvi dispersion`:
 material names data/materials/<name>.toml (or give both bulk speeds cl_m_s, ct_m_s),
 points linearly spaced frequencies in [f_min_hz, f_max_hz]. The command's work bounds

@@ -1,7 +1,7 @@
 // Impact location: sensors and arrivals in, the Summary of locate/locator.hpp
 // out as the dict `hvi locate` writes to location.json (same keys and numbers),
 // plus the image and the (y, z) covariance as arrays. The options are the
-// command's, checked with the command's bounds.
+// command's, checked by the same library rule (locate/option_bounds.hpp).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -15,6 +15,7 @@
 
 #include "core/error.hpp"
 #include "locate/locator.hpp"
+#include "locate/option_bounds.hpp"
 #include "python/convert.hpp"
 
 namespace hvi::python {
@@ -25,12 +26,9 @@ locate::Region parse_region(py::handle region) {
   const std::vector<double> v = to_vector(region, "region");
   if (v.size() != 4 || !std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }))
     throw InputError("region", "expected 4 finite numbers (y_min, y_max, z_min, z_max)");
-  if (!(v[1] > v[0]) || !(v[3] > v[2]))
-    throw InputError("region", "needs y_min < y_max and z_min < z_max");
-  if (v[1] - v[0] > 20.0 || v[3] - v[2] > 20.0 ||
-      std::any_of(v.begin(), v.end(), [](double x) { return std::abs(x) > 100.0; }))
-    throw InputError("region", "spans more than a plate's 20 m (the values are in metres)");
-  return {v[0], v[1], v[2], v[3]};
+  const locate::Region r{v[0], v[1], v[2], v[3]};
+  locate::check_region(r, {"region", "y_min", "y_max", "z_min", "z_max"});
+  return r;
 }
 
 locate::ShockSpeedProfile parse_near_field(py::handle near_field) {
@@ -54,8 +52,7 @@ py::dict run_locate(py::handle sensor_ids, py::handle y_m, py::handle z_m, py::h
   opt.speed_m_s = speed_m_s;
   if (!region.is_none()) opt.region = parse_region(region);
   if (pixel_m) {
-    if (!std::isfinite(*pixel_m) || !(*pixel_m > 0.0) || *pixel_m > 1.0)
-      throw InputError("pixel_m", fmt::format("expected a number in (0, 1], got {}", *pixel_m));
+    locate::check_in_range(*pixel_m, locate::kPixelRange_m, "pixel_m");
     opt.pixel_m = pixel_m;
   }
   if (fusion == "sum")
@@ -72,9 +69,7 @@ py::dict run_locate(py::handle sensor_ids, py::handle y_m, py::handle z_m, py::h
     opt.loss = locate::Loss::none;
   else
     throw InputError("loss", "expected huber, cauchy or none, got '" + loss + "'");
-  if (!std::isfinite(sigma_t_s) || !(sigma_t_s >= 1e-12) || !(sigma_t_s <= 1e-3))
-    throw InputError("sigma_t_s",
-                     fmt::format("expected a number in [1e-12, 0.001], got {}", sigma_t_s));
+  locate::check_in_range(sigma_t_s, locate::kArrivalSigmaRange_s, "sigma_t_s");
   opt.uncertainty.sigma_full_quality_s = sigma_t_s;
   opt.uncertainty.sigma_max_s = std::max(opt.uncertainty.sigma_max_s, sigma_t_s);
   if (!near_field.is_none()) opt.near_field = parse_near_field(near_field);

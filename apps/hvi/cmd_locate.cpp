@@ -23,6 +23,7 @@
 #include "dsp/mode_split.hpp"
 #include "dsp/pickers.hpp"
 #include "locate/locator.hpp"
+#include "locate/option_bounds.hpp"
 #include "locate/render.hpp"
 
 namespace hvi::app {
@@ -47,13 +48,9 @@ struct LocateArgs {
 
 locate::Region parse_region(const std::string& text) {
   const std::vector<double> v = parse_list(text, "--region", 4);
-  if (!(v[1] > v[0]) || !(v[3] > v[2]))
-    throw InputError("--region", "needs YMIN < YMAX and ZMIN < ZMAX");
-  // Like the sensors' span: a plate is metres, not kilometres (mm typed as m?).
-  if (v[1] - v[0] > 20.0 || v[3] - v[2] > 20.0 || std::abs(v[0]) > 100.0 ||
-      std::abs(v[1]) > 100.0 || std::abs(v[2]) > 100.0 || std::abs(v[3]) > 100.0)
-    throw InputError("--region", "spans more than a plate's 20 m (the values are in metres)");
-  return {v[0], v[1], v[2], v[3]};
+  const locate::Region region{v[0], v[1], v[2], v[3]};
+  locate::check_region(region, {"--region", "YMIN", "YMAX", "ZMIN", "ZMAX"});
+  return region;
 }
 
 }  // namespace
@@ -79,7 +76,7 @@ Runner add_locate(CLI::App& app) {
                   "image region YMIN,YMAX,ZMIN,ZMAX in m (default: the sensors' bounding box "
                   "enlarged by 20% on every side)");
   cmd->add_option("--pixel", a->pixel, "pixel size in m (default: the region's longer side / 500)")
-      ->check(number_in(0.0, 1.0, true));
+      ->check(number_in(locate::kPixelRange_m));
   cmd->add_option("--fusion", a->fusion, "sum (paper) or product (consensus)")
       ->capture_default_str();
   cmd->add_option("--sigma-t", a->sigma_t,

@@ -63,23 +63,24 @@ CLI::Validator finite_number() {
       "FINITE");
 }
 
-CLI::Validator number_in(double lo, double hi, bool lo_open) {
+CLI::Validator number_in(const locate::NumberRange& range) {
   return CLI::Validator(
       [=](std::string& text) {
         double v = 0.0;
         const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-        const bool above = lo_open ? v > lo : v >= lo;
-        if (ec != std::errc() || p != text.data() + text.size() || !std::isfinite(v) || !above ||
-            !(v <= hi))
-          return fmt::format("expected a number in {}{:g}, {:g}], got '{}'", lo_open ? "(" : "[",
-                             lo, hi, text.substr(0, 40));
+        if (ec != std::errc() || p != text.data() + text.size() || !range.contains(v))
+          return locate::out_of_range(range, "'" + text.substr(0, 40) + "'");
         return std::string();
       },
-      fmt::format("{}{:g},{:g}]", lo_open ? "(" : "[", lo, hi));
+      fmt::format("{}{:g},{:g}]", range.lo_open ? "(" : "[", range.lo, range.hi));
+}
+
+CLI::Validator number_in(double lo, double hi, bool lo_open) {
+  return number_in(locate::NumberRange{lo, hi, lo_open});
 }
 
 CLI::Validator arrival_sigma() {
-  return number_in(1e-12, 1e-3);
+  return number_in(locate::kArrivalSigmaRange_s);
 }
 
 CLI::Validator thread_count() {

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "dsp/pickers.hpp"
+#include "locate/option_bounds.hpp"
 
 namespace hvi::app {
 
@@ -25,10 +26,10 @@ std::string file_stem(const std::string& id);
 CLI::Validator finite_number();
 CLI::Validator thread_count();
 // A finite number in [lo, hi] ((lo, hi] when lo_open), said as such when not
-// (CLI::Range prints 1e-12 as 0.000000).
+// (CLI::Range prints 1e-12 as 0.000000), in the words of locate::out_of_range.
+CLI::Validator number_in(const locate::NumberRange& range);
 CLI::Validator number_in(double lo, double hi, bool lo_open = false);
-// A quality-1 pick's standard deviation: 1e-12 to 1e-3 s (below a picosecond
-// no pick is timed, and chi2 overflows).
+// A quality-1 pick's standard deviation (locate::kArrivalSigmaRange_s).
 CLI::Validator arrival_sigma();
 
 // The picker flags every command that picks arrivals takes (pick, locate, events).

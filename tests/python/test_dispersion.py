@@ -58,3 +58,33 @@ def test_bad_input_is_a_value_error_with_the_command_message(hvi_cli, tmp_path):
         hvi.dispersion("al2024", thickness_m=0.05, f_max_hz=1e7)
     with pytest.raises(ValueError, match="modes: "):
         hvi.dispersion("al2024", thickness_m=0.002, modes=["S0", "X7"])
+
+
+# The module's names for the command's options: both check a request with the one
+# rule of dsp/dispersion_request.hpp, so the messages differ in the names only.
+CLI_NAMES = {"--material": "material", "--thickness": "thickness_m", "--fmin": "f_min_hz",
+             "--fmax": "f_max_hz", "--points": "points", "--cl": "cl_m_s", "--ct": "ct_m_s",
+             "--force": "force=True"}
+
+
+@pytest.mark.parametrize("args", [
+    {"material": "al2024", "thickness_m": 0.002, "points": 300000},
+    {"material": "al2024", "thickness_m": 0.002, "f_max_hz": 1e12},
+    {"material": "al2024", "thickness_m": 0.002, "f_min_hz": 1e6, "f_max_hz": 1e5},
+    {"material": "al2024", "thickness_m": 1e-9},
+    {"material": "al2024", "thickness_m": -1.0},
+    {"cl_m_s": 6531, "ct_m_s": 10, "thickness_m": 0.002},
+    {"cl_m_s": 6531, "ct_m_s": 100, "thickness_m": 0.002},
+    {"cl_m_s": 6531, "ct_m_s": 6000, "thickness_m": 0.002},
+    {"cl_m_s": 6531, "thickness_m": 0.002},
+])
+def test_bounds_and_messages_are_the_commands(hvi_cli, tmp_path, args):
+    flags = {v: k for k, v in CLI_NAMES.items()}
+    cli = [x for k, v in args.items() for x in (flags.get(k, "--" + k), v)]
+    expected = hvi_cli.error("dispersion", *cli, "--out", tmp_path / "c.csv")
+    for flag, name in CLI_NAMES.items():
+        expected = expected.replace(flag, name)
+    material = args.pop("material", None)
+    with pytest.raises(ValueError) as e:
+        hvi.dispersion(material, **args)
+    assert str(e.value) == expected

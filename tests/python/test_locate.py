@@ -97,6 +97,24 @@ def test_bad_input_is_a_value_error_with_the_command_message(hvi_cli, data, tmp_
         hvi.locate(data / SENSORS, data / ARRIVALS, speed=5000, fusion="max")
 
 
+@pytest.mark.parametrize("flag, name, value", [
+    ("--pixel", "pixel_m", 2), ("--pixel", "pixel_m", 0), ("--sigma-t", "sigma_t_s", 0.01),
+    ("--region", "region", (0, 30, 0, 1)), ("--region", "region", (1, 0, 0, 1)),
+])
+def test_option_bounds_are_the_commands(hvi_cli, data, tmp_path, flag, name, value):
+    # One rule (locate/option_bounds.hpp): the messages differ in the names only.
+    text = ",".join(map(str, value)) if isinstance(value, tuple) else str(value)
+    expected = hvi_cli.error("locate", "--sensors", data / SENSORS, "--arrivals",
+                             data / ARRIVALS, "--speed", "5000", flag, text, "--out",
+                             tmp_path / "o")
+    expected = expected.replace(flag + ":", name + ":").replace(f"got '{text}'", f"got {text}")
+    for cli, py in (("YMIN", "y_min"), ("YMAX", "y_max"), ("ZMIN", "z_min"), ("ZMAX", "z_max")):
+        expected = expected.replace(cli, py)
+    with pytest.raises(ValueError) as e:
+        hvi.locate(data / SENSORS, data / ARRIVALS, speed=5000, **{name: value})
+    assert str(e.value) == expected
+
+
 def test_warnings_are_issued(data):
     # Four sensors with the speed free: as many as unknowns, so the fit is exact and the
     # solution may be ambiguous; the command prints that as a warning.
