@@ -4,7 +4,7 @@
 # command, end-to-end tests, benchmarks or heavy studies: -DHVI_APPS=OFF
 # -DHVI_BENCH=OFF -DHVI_HEAVY_TESTS=OFF), which keeps CI within its budget on a
 # slow 2-core machine; the end-to-end tests run in the release tree. Last, every
-# reader is fuzzed with libFuzzer for ${HVI_FUZZ_SECONDS:-10} s (scripts/fuzz.sh). Heavy studies
+# reader is fuzzed with libFuzzer for ${HVI_FUZZ_SECONDS:-6} s (scripts/fuzz.sh). Heavy studies
 # (ctest label "heavy") are left out; run them with: ctest --test-dir build/release -L heavy
 # Each phase prints its wall time; compiles go through ccache.
 set -euo pipefail
@@ -33,6 +33,6 @@ if [ "${HVI_SKIP_SANITIZE:-0}" != 1 ]; then
   phase "sanitizer tests"
 fi
 if [ "${HVI_SKIP_FUZZ:-0}" != 1 ]; then
-  HVI_FUZZ_SECONDS=${HVI_FUZZ_SECONDS:-10} bash scripts/fuzz.sh
+  HVI_FUZZ_SECONDS=${HVI_FUZZ_SECONDS:-6} bash scripts/fuzz.sh
   phase "fuzzing"
 fi

@@ -7,18 +7,27 @@ built beside it: the tests compare the module with the command on bundled data.
 import os
 import pathlib
 import subprocess
+import sys
 
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 DATA = ROOT / "data"
 
+# `python3 -m pytest tests/python` from the source tree after the README's build
+# finds the package in build/release/python (or $HVI_BUILD_DIR/python) without
+# PYTHONPATH; ctest sets PYTHONPATH to its own build tree, which wins.
+_BUILD = pathlib.Path(os.environ.get("HVI_BUILD_DIR", ROOT / "build" / "release"))
+if not os.environ.get("PYTHONPATH") and (_BUILD / "python" / "hvi").is_dir():
+    sys.path.insert(0, str(_BUILD / "python"))
+    os.environ["PYTHONPATH"] = str(_BUILD / "python")  # for the tests' child interpreters
+
 
 def _exe():
     exe = os.environ.get("HVI_EXE")
     if exe:
         return exe
-    guess = ROOT / "build" / "release" / "bin" / "hvi"
+    guess = _BUILD / "bin" / "hvi"
     return str(guess) if guess.exists() else None
 
 
