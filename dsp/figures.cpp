@@ -59,16 +59,25 @@ void save_spectrum_png(const std::filesystem::path& path, const std::string& tit
     y_max = std::max(y_max, style.normalise ? 1.0 : peak);
   }
   if (!(y_max > 0.0)) y_max = 1.0;
+  double weakest = y_max;
+  for (const auto& s : series) {
+    double peak = 0.0;
+    for (std::size_t k = 0; k < s.spectrum->f_hz.size() && s.spectrum->f_hz[k] <= f_max_hz; ++k)
+      peak = std::max(peak, s.spectrum->amplitude[k]);
+    weakest = std::min(weakest, peak);
+  }
+  const bool log_amplitude =
+      style.log_amplitude || (!style.normalise && series.size() > 1 && weakest < 0.05 * y_max);
   // Log frequency axis: A0 energy sits at tens of kHz, S0 up to MHz (paper, Figure 5).
   const double f_lo_hz = std::max(1e3, series.empty() ? 1e3 : 2.0 * series[0].spectrum->df_hz);
   const plot::Range y_range =
-      style.log_amplitude ? plot::Range{1e-4 * y_max, 1.5 * y_max} : plot::Range{0.0, 1.08 * y_max};
+      log_amplitude ? plot::Range{1e-4 * y_max, 1.5 * y_max} : plot::Range{0.0, 1.08 * y_max};
   plot::Figure fig({f_lo_hz / 1e3, f_max_hz / 1e3}, y_range,
                    {.title = title,
                     .x_label = "frequency (kHz)",
                     .y_label = amplitude_label(style.unit, style.normalise),
                     .x_scale = plot::Scale::log,
-                    .y_scale = style.log_amplitude ? plot::Scale::log : plot::Scale::linear});
+                    .y_scale = log_amplitude ? plot::Scale::log : plot::Scale::linear});
   std::vector<plot::Figure::LegendEntry> legend;
   for (std::size_t i = 0; i < series.size(); ++i) {
     const Spectrum& sp = *series[i].spectrum;
@@ -79,12 +88,14 @@ void save_spectrum_png(const std::filesystem::path& path, const std::string& tit
     for (std::size_t k = 0; k < sp.f_hz.size() && sp.f_hz[k] <= f_max_hz; ++k) {
       f.push_back(sp.f_hz[k] / 1e3);
       // Below the axis on a log scale: clamp to its floor so the line stays whole.
-      a.push_back(style.log_amplitude ? std::max(sp.amplitude[k] * scale, y_range.lo)
-                                      : sp.amplitude[k] * scale);
+      a.push_back(log_amplitude ? std::max(sp.amplitude[k] * scale, y_range.lo)
+                                : sp.amplitude[k] * scale);
     }
     const cv::Scalar c = kSeriesColours[i % std::size(kSeriesColours)];
     fig.line(f, a, c, 2);
-    legend.push_back({series[i].label, c});
+    const bool hidden = log_amplitude && peak * scale < y_range.lo;
+    legend.push_back(
+        {hidden ? series[i].label + " (below the axis: < 1e-4 of the peak)" : series[i].label, c});
   }
   fig.legend(legend);
   fig.save_png(path);
@@ -92,7 +103,7 @@ void save_spectrum_png(const std::filesystem::path& path, const std::string& tit
 
 void save_scalogram_png(const std::filesystem::path& path, const std::string& title,
                         const Scalogram& s, const std::vector<ArrivalCurve>& curves,
-                        std::optional<double> arrival_s) {
+                        std::optional<double> arrival_s, const std::string& caption) {
   const std::size_t nf = s.n_freq();
   const std::size_t nt = s.n_time;
   if (nf == 0 || nt == 0) return;
@@ -119,6 +130,7 @@ void save_scalogram_png(const std::filesystem::path& path, const std::string& ti
   const bool log_axis = std::abs(log_spaced - 1.0) < 1e-6;
   plot::Figure fig({t0_us, t1_us}, {s.f_hz.front() / 1e3, s.f_hz.back() / 1e3},
                    {.title = title,
+                    .subtitle = caption,
                     .x_label = clock.label,
                     .y_label = "frequency (kHz)",
                     .y_scale = log_axis ? plot::Scale::log : plot::Scale::linear,

@@ -18,9 +18,11 @@ struct SpectrumSeries {
 };
 
 struct SpectrumStyle {
-  std::string unit;            // of the samples ("strain", "V"); empty: not stated
-  bool log_amplitude = false;  // four decades below the peak: A0 next to S0
-  bool normalise = false;      // each series to its own peak
+  std::string unit;  // of the samples ("strain", "V"); empty: not stated
+  // Four decades below the peak, so A0 shows next to S0. Also chosen on its own
+  // when one series peaks below 5 % of another (it would be a flat line).
+  bool log_amplitude = false;
+  bool normalise = false;  // each series to its own peak
 };
 
 // Amplitude spectra up to f_max_hz, on a log frequency axis.
@@ -30,9 +32,10 @@ void save_spectrum_png(const std::filesystem::path& path, const std::string& tit
 
 // Scalogram magnitude (normalised to its largest reliable value), cone of
 // influence dimmed, arrival-time curves overlaid, the pick marked.
+// caption: a line under the title (e.g. why a mode is not in the picture).
 void save_scalogram_png(const std::filesystem::path& path, const std::string& title,
                         const Scalogram& scalogram, const std::vector<ArrivalCurve>& curves,
-                        std::optional<double> arrival_s);
+                        std::optional<double> arrival_s, const std::string& caption = {});
 
 // A record section: one trace per sensor, time in microseconds, each trace
 // scaled to its own peak in the window. With every distance known the traces

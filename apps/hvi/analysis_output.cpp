@@ -119,9 +119,11 @@ nlohmann::json write_analysis(const TraceSet& traces, const AnalysisRequest& req
         images["scalogram_S0"] = stem + "_S0_scalogram.png";
         images["scalogram_A0"] = stem + "_A0_scalogram.png";
         dsp::save_scalogram_png(out / (stem + "_S0_scalogram.png"), g.id + ": S0 Morlet scalogram",
-                                g.s0->scalogram, curves_for({"S0", "S1", "S2"}), g.s0->arrival_s);
+                                g.s0->scalogram, curves_for({"S0", "S1", "S2"}), g.s0->arrival_s,
+                                g.s0->note);
         dsp::save_scalogram_png(out / (stem + "_A0_scalogram.png"), g.id + ": A0 Morlet scalogram",
-                                g.a0->scalogram, curves_for({"A0", "A1", "A2"}), std::nullopt);
+                                g.a0->scalogram, curves_for({"A0", "A1", "A2"}), std::nullopt,
+                                g.a0->note);
       }
     } else {
       dsp::save_spectrum_png(out / (stem + "_spectrum.png"), g.id + ": amplitude spectrum",
