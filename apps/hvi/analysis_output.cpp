@@ -36,7 +36,8 @@ std::string fs_name(const std::string& path) {
 }  // namespace
 
 nlohmann::json write_analysis(const TraceSet& traces, const AnalysisRequest& request,
-                              const std::filesystem::path& out) {
+                              const std::filesystem::path& out,
+                              std::vector<Arrival>* first_arrivals) {
   std::optional<dsp::DispersionCurves> curves;
   if (request.material) {
     if (!(request.thickness_m > 0.0) || !std::isfinite(request.thickness_m))
@@ -77,6 +78,13 @@ nlohmann::json write_analysis(const TraceSet& traces, const AnalysisRequest& req
     for (const auto& p : curves->curve("A0")) a0_fastest = std::max(a0_fastest, p.group_m_s);
   }
   const dsp::Analysis analysis = dsp::analyze(traces, options);
+  if (first_arrivals) {
+    // A gauge's raw pick is its S0 one for a pair, else its channel's, picked
+    // on the samples pick_arrivals picks; a lone ".top" keeps its trace id here.
+    first_arrivals->clear();
+    for (const auto& g : analysis.gauges)
+      first_arrivals->push_back({io::gauge_id(g.id), g.raw.arrival_s, g.raw.pick_quality});
+  }
   io::ensure_directory(out);
   const double f_max = std::min(2e6, 0.5 / traces.dt_s);
   nlohmann::json report;

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -26,8 +27,13 @@ struct AnalysisRequest {
   dsp::AnalysisOptions options;
 };
 
-// Returns the analysis.json content it wrote to out/analysis.json.
+// Returns the analysis.json content it wrote to out/analysis.json. With
+// first_arrivals, also the first-arrival pick of each gauge (S0 half of a pair),
+// one per dsp::first_arrival_channels channel in that order: what
+// dsp::pick_arrivals(traces, request.options.pick) returns, so `hvi run`
+// locates with the picks the analysis shows without picking again.
 nlohmann::json write_analysis(const TraceSet& traces, const AnalysisRequest& request,
-                              const std::filesystem::path& out);
+                              const std::filesystem::path& out,
+                              std::vector<Arrival>* first_arrivals = nullptr);
 
 }  // namespace hvi::app

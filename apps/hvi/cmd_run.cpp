@@ -19,7 +19,6 @@
 #include "core/error.hpp"
 #include "core/io.hpp"
 #include "core/output_dir.hpp"
-#include "dsp/pickers.hpp"
 #include "locate/locator.hpp"
 #include "locate/render.hpp"
 #include "sim/scene.hpp"
@@ -92,7 +91,10 @@ int run_pipeline(const RunArgs& a) {
     request.distance_m[s.id] = std::hypot(s.y_m - scene.impact.y_m, s.z_m - scene.impact.z_m);
   }
   request.options.scalograms = !a.no_scalograms;
-  write_analysis(traces, request, out / "analysis");
+  // The analysis picks the first-arrival S0, screened (paper, section 4.2), as
+  // location needs it: one pick serves both, so they cannot disagree.
+  std::vector<Arrival> arrivals;
+  write_analysis(traces, request, out / "analysis", &arrivals);
   // ^C (or SIGTERM) after the simulation stops between stages: each output is whole.
   if (interrupt.requested()) {
     fmt::print(stderr, "hvi: interrupted after the analysis; results so far in {}\n", a.out);
@@ -100,11 +102,6 @@ int run_pipeline(const RunArgs& a) {
     return interrupt.exit_code();
   }
 
-  // First-arrival S0, screened (paper, section 4.2), then location.
-  dsp::PickOptions pick;
-  pick.method = dsp::PickMethod::threshold_cfd;
-  pick.screen_s0 = true;
-  const std::vector<Arrival> arrivals = dsp::pick_arrivals(traces, pick);
   io::write_arrivals(out / "arrivals.csv", arrivals);
 
   locate::Options loc;

@@ -29,10 +29,12 @@ struct HviRun {
   std::string name;
   nlohmann::json summary;  // null when the command failed (a test failure is recorded)
   TraceSet traces;
+  nlohmann::json analysis, location;  // analysis/analysis.json, location.json
+  std::vector<Arrival> arrivals;      // arrivals.csv
 };
 
 // `hvi run SCENE --set ... --quiet --no-scalograms --out <tmp>`; the output
-// directory is removed after reading summary.json and traces.csv.
+// directory is removed after reading what the checks use.
 inline HviRun hvi_run(const std::string& name, const std::string& scene,
                       const std::vector<std::string>& sets, const std::string& extra = "") {
   const fs::path dir =
@@ -56,6 +58,11 @@ inline HviRun hvi_run(const std::string& name, const std::string& scene,
   std::ifstream js(dir / "summary.json");
   r.summary = nlohmann::json::parse(js);
   r.traces = io::read_traces(dir / "traces.csv");
+  std::ifstream an(dir / "analysis" / "analysis.json");
+  r.analysis = nlohmann::json::parse(an);
+  std::ifstream loc(dir / "location.json");
+  r.location = nlohmann::json::parse(loc);
+  r.arrivals = io::read_arrivals(dir / "arrivals.csv");
   fs::remove_all(dir);
   fs::remove(log);
   return r;

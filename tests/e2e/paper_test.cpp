@@ -181,6 +181,38 @@ TEST(Paper, Section34ObliqueImpactIsAnisotropicAt30mm) {
   EXPECT_GT(o0.peak / o180.peak, 1.2);
 }
 
+// `hvi run` locates with the first-arrival picks its analysis shows: arrivals.csv
+// is analysis.json's pick of each gauge (S0 half, screened), in its order, and
+// they are what picking the S0 halves of traces.csv again gives. summary.json
+// carries location.json whole. Why: the run used to pick twice, and the two
+// pickings could drift apart unseen.
+TEST(Paper, RunLocatesWithTheAnalysisPicks) {
+  const HviRun& r = normal_run();
+  ASSERT_FALSE(r.summary.is_null());
+  const auto& shown = r.analysis.at("traces");
+  ASSERT_EQ(r.arrivals.size(), 7u);
+  ASSERT_EQ(shown.size(), r.arrivals.size());
+  hvi::dsp::PickOptions o;
+  o.method = hvi::dsp::PickMethod::threshold_cfd;
+  o.screen_s0 = true;
+  const auto again = hvi::dsp::pick_arrivals(r.traces, o);
+  ASSERT_EQ(again.size(), r.arrivals.size());
+  for (std::size_t i = 0; i < r.arrivals.size(); ++i) {
+    const auto& a = r.arrivals[i];
+    EXPECT_EQ(a.id, shown[i].at("id").get<std::string>());
+    EXPECT_EQ(a.id, again[i].id);
+    ASSERT_TRUE(a.arrival_s && again[i].arrival_s) << a.id << ": every ring sensor is picked";
+    const double t = shown[i].at("arrival_s").get<double>();
+    EXPECT_NEAR(*a.arrival_s, t, 1e-9 * std::abs(t)) << a.id;  // arrivals.csv: 10 digits
+    EXPECT_NEAR(a.quality, shown[i].at("pick_quality").get<double>(), 5e-5) << a.id;
+    // traces.csv holds 10 digits of each sample: the picks agree to 1 % of a sample.
+    EXPECT_NEAR(*again[i].arrival_s, t, 0.01 * r.traces.dt_s) << a.id;
+  }
+  nlohmann::json location = r.location;
+  for (const char* stamp : {"hvi_version", "command_line"}) location.erase(stamp);
+  EXPECT_EQ(r.summary.at("location"), location);
+}
+
 // An FE-only scene (the pencil-lead break) builds no SPH solver and spends no
 // time in SPH code: summary.json's solvers, sph_steps and timing_s.sph.
 TEST(Paper, FeOnlySceneSpendsNoTimeInSph) {
