@@ -21,6 +21,7 @@
 #include "sim/models/kernel.hpp"
 #include "sim/models/strength.hpp"
 #include "sim/models/tensor.hpp"
+#include "sim/sph/diagnosis.hpp"
 #include "sim/sph/pair_kernel.hpp"
 
 namespace hvi::sim::sph {
@@ -344,6 +345,11 @@ class Solver::Impl {
   void drift(double dt);
   void check_state() const;
   [[noreturn]] void fail_particle(std::size_t i, const char* what, double v) const;
+  // Not finite if any of them is (or if they overflow): the quick test of check_state.
+  double sum_of_state(std::size_t i) const {
+    return P.x[i] + P.y[i] + P.z[i] + P.vx[i] + P.vy[i] + P.vz[i] + P.e[i] + P.p[i] + P.s[0][i] +
+           P.s[1][i] + P.s[2][i] + P.s[3][i] + P.s[4][i] + P.s[5][i];
+  }
   std::size_t nslots() const { return P.size() + g_src.size(); }
   std::uint64_t key_of(std::uint64_t cx, std::uint64_t cy, std::uint64_t cz) const {
     return (cz * ncy + cy) * ncx + cx;
@@ -1157,20 +1163,14 @@ void Solver::Impl::check_state() const {
   std::size_t bad = n;
 #pragma omp parallel for num_threads(threads) schedule(static) reduction(min : bad)
   for (std::size_t i = 0; i < n; ++i) {
-    const double sum = P.x[i] + P.y[i] + P.z[i] + P.vx[i] + P.vy[i] + P.vz[i] + P.e[i] + P.p[i] +
-                       P.s[0][i] + P.s[1][i] + P.s[2][i] + P.s[3][i] + P.s[4][i] + P.s[5][i];
-    if (!std::isfinite(sum) || !(P.rho[i] > 0.0) || !std::isfinite(P.rho[i]))
+    if (!std::isfinite(sum_of_state(i)) || !(P.rho[i] > 0.0) || !std::isfinite(P.rho[i]))
       bad = std::min(bad, i);
   }
   if (bad == n) return;
-  const std::size_t i = bad;
-  const std::pair<const char*, double> q[] = {
-      {"density", P.rho[i]}, {"x", P.x[i]},   {"y", P.y[i]},   {"z", P.z[i]},
-      {"vx", P.vx[i]},       {"vy", P.vy[i]}, {"vz", P.vz[i]}, {"internal energy", P.e[i]},
-      {"pressure", P.p[i]}};
-  for (const auto& [name, v] : q)
-    if (!std::isfinite(v) || (name == q[0].first && !(v > 0))) fail_particle(i, name, v);
-  fail_particle(i, "deviatoric stress", P.s[0][i] + P.s[1][i] + P.s[3][i] + P.s[4][i] + P.s[5][i]);
+  // Every quantity finite but their sum overflowed: name the sum.
+  const auto q = detail::bad_quantity(P, bad);
+  if (q) fail_particle(bad, q->name, q->value);
+  fail_particle(bad, "sum of position, velocity, energy, pressure and stress", sum_of_state(bad));
 }
 
 // ============================================================================

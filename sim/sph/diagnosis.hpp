@@ -1,0 +1,41 @@
+#pragma once
+// What makes a particle's state unusable, for the NumericalError of
+// Solver::advance ("step N, particle i (...): quantity = value"): the first of
+// density (not finite or not positive), position, velocity, internal energy,
+// pressure and the six deviatoric stress components (xx yy zz xy xz yz) that
+// is not finite. Internal to sim/sph (solver.cpp; tests/sim/sph_pair_kernel_test.cpp).
+#include <cmath>
+#include <cstddef>
+#include <optional>
+
+#include "sim/sph/solver.hpp"
+
+namespace hvi::sim::sph::detail {
+
+struct BadQuantity {
+  const char* name;
+  double value;
+};
+
+inline std::optional<BadQuantity> bad_quantity(const Particles& P, std::size_t i) {
+  if (!(P.rho[i] > 0.0) || !std::isfinite(P.rho[i])) return BadQuantity{"density", P.rho[i]};
+  const BadQuantity q[] = {{"x", P.x[i]},
+                           {"y", P.y[i]},
+                           {"z", P.z[i]},
+                           {"vx", P.vx[i]},
+                           {"vy", P.vy[i]},
+                           {"vz", P.vz[i]},
+                           {"internal energy", P.e[i]},
+                           {"pressure", P.p[i]},
+                           {"deviatoric stress xx", P.s[0][i]},
+                           {"deviatoric stress yy", P.s[1][i]},
+                           {"deviatoric stress zz", P.s[2][i]},
+                           {"deviatoric stress xy", P.s[3][i]},
+                           {"deviatoric stress xz", P.s[4][i]},
+                           {"deviatoric stress yz", P.s[5][i]}};
+  for (const BadQuantity& b : q)
+    if (!std::isfinite(b.value)) return b;
+  return std::nullopt;
+}
+
+}  // namespace hvi::sim::sph::detail
