@@ -16,6 +16,7 @@
 #include "core/error.hpp"
 #include "core/io.hpp"
 #include "core/toml_guard.hpp"
+#include "sim/sph/limits.hpp"
 
 namespace hvi::sim {
 
@@ -105,7 +106,8 @@ std::vector<Key> make_registry(Pending& pending) {
       number(&Scene::projectile, &ProjectileSpec::thickness_m));
   add("projectile.velocity_m_s", Type::number, "a speed in (0, 20000] m/s",
       number(&Scene::projectile, &ProjectileSpec::velocity_m_s));
-  add("projectile.angle_deg", Type::number, "an angle in [0, 89] degrees from the plate normal",
+  add("projectile.angle_deg", Type::number,
+      "an angle in " + sph::kAngleDeg.str() + " degrees from the plate normal",
       number(&Scene::projectile, &ProjectileSpec::angle_deg));
 
   add("target.material", Type::string, "a material name in data/materials/",
@@ -126,7 +128,7 @@ std::vector<Key> make_registry(Pending& pending) {
       number(&Scene::resolution, &ResolutionSpec::sph_spacing_m));
   add("resolution.fe_size_m", Type::number, "an element size > 0 in m, at most the thickness",
       number(&Scene::resolution, &ResolutionSpec::fe_size_m));
-  add("resolution.smoothing_ratio", Type::number, "h / spacing in [1, 2]",
+  add("resolution.smoothing_ratio", Type::number, "h / spacing in " + sph::kSmoothingRatio.str(),
       number(&Scene::resolution, &ResolutionSpec::smoothing_ratio));
   add("resolution.sph_region_y_m", Type::number,
       "the SPH region's full extent in y, in m (0: whole plate)",
@@ -531,9 +533,9 @@ void resolve_and_validate(Scene& s, Context& ctx, const Pending& pending) {
           fmt::format("expected a speed in (0, 20000] m/s (the linear Us-up Hugoniots of Table 1 "
                       "are not data beyond 20 km/s), got {:g} m/s",
                       p.velocity_m_s));
-    check(p.angle_deg >= 0.0 && p.angle_deg <= 89.0, ctx, "projectile.angle_deg",
-          fmt::format("expected an angle in [0, 89] degrees from the plate normal, got {:g}",
-                      p.angle_deg));
+    check(sph::kAngleDeg.contains(p.angle_deg), ctx, "projectile.angle_deg",
+          fmt::format("expected an angle in {} degrees from the plate normal, got {:g}",
+                      sph::kAngleDeg.text, p.angle_deg));
     if (p.shape == Shape::slab) {
       // A slab spans the column unless told otherwise: quasi-1D flyer plate.
       if (!ctx.has("projectile.diameter_m")) p.diameter_m = std::min(t.size_y_m, t.size_z_m);
@@ -552,8 +554,9 @@ void resolve_and_validate(Scene& s, Context& ctx, const Pending& pending) {
     check(r.sph_spacing_m <= t.thickness_m, ctx, "resolution.sph_spacing_m",
           fmt::format("the spacing {:g} m is larger than the plate thickness {:g} m",
                       r.sph_spacing_m, t.thickness_m));
-    check(r.smoothing_ratio >= 1.0 && r.smoothing_ratio <= 2.0, ctx, "resolution.smoothing_ratio",
-          fmt::format("expected h / spacing in [1, 2], got {:g}", r.smoothing_ratio));
+    check(sph::kSmoothingRatio.contains(r.smoothing_ratio), ctx, "resolution.smoothing_ratio",
+          fmt::format("expected h / spacing in {}, got {:g}", sph::kSmoothingRatio.text,
+                      r.smoothing_ratio));
   }
   auto& ph = s.physics;
   const bool slab = s.physics.near_field == NearField::sph && s.projectile.shape == Shape::slab;
@@ -684,8 +687,9 @@ void resolve_and_validate(Scene& s, Context& ctx, const Pending& pending) {
     check(f.amplitude_n > 0.0 && f.amplitude_n <= 1e6, ctx, "force.amplitude_n",
           "expected a peak force in (0, 1e6] N");
     check(f.duration_s > 0.0, ctx, "force.duration_s", "expected a duration > 0 s");
-    check(f.rise_s >= 0.0 && f.rise_s <= f.duration_s, ctx, "force.rise_s",
-          "expected 0 <= rise_s <= duration_s");
+    check(ForcePulseSpec::rise_ok(f.rise_s, f.duration_s), ctx, "force.rise_s",
+          fmt::format("expected 0 <= rise_s < duration_s ({:g} s), got {:g} s", f.duration_s,
+                      f.rise_s));
     check(f.duration_s < tm.end_s, ctx, "force.duration_s", "the pulse must end before time.end_s");
   }
 

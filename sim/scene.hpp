@@ -105,6 +105,14 @@ struct ForcePulseSpec {
   double rise_s = 0.0;
   std::string shape = "hann";
   double duration_s = 0.0;
+
+  // The range of rise_s, stated once: 0 <= rise_s < duration_s. Strict (the FE
+  // pulse's rule, not the loader's former rise_s <= duration_s): the release
+  // A (duration - t) / (duration - rise) needs a release time > 0; at
+  // rise_s == duration_s it divides by zero.
+  static constexpr bool rise_ok(double rise, double duration) {
+    return rise >= 0.0 && rise < duration;
+  }
 };
 
 struct ImpactSpec {

@@ -22,6 +22,7 @@
 #include "sim/models/strength.hpp"
 #include "sim/models/tensor.hpp"
 #include "sim/sph/diagnosis.hpp"
+#include "sim/sph/limits.hpp"
 #include "sim/sph/pair_kernel.hpp"
 
 namespace hvi::sim::sph {
@@ -435,8 +436,9 @@ void Solver::Impl::build_particles() {
   // Projectile.
   const double a = pr.angle_deg * std::numbers::pi / 180.0;
   const double dir[3] = {std::cos(a), 0.0, std::sin(a)};
-  if (dir[0] < 0.02)
-    throw InputError("projectile.angle_deg", "must be below 88 degrees (grazing beyond)");
+  if (!kAngleDeg.contains(pr.angle_deg))
+    throw InputError("projectile.angle_deg",
+                     "must be in " + kAngleDeg.str() + " degrees (grazing beyond)");
   const double V = pr.velocity_m_s;
   std::vector<double> px, py, pz;
   {
@@ -535,8 +537,8 @@ Solver::Impl::Impl(const Scene& sc, const SolverOptions& options)
   const auto& res = sc.resolution;
   if (!(res.sph_spacing_m > 0) || !std::isfinite(res.sph_spacing_m))
     throw InputError("resolution.sph_spacing_m", "must be positive");
-  if (!(res.smoothing_ratio >= 1.0 && res.smoothing_ratio <= 3.0))
-    throw InputError("resolution.smoothing_ratio", "must be in [1, 3]");
+  if (!kSmoothingRatio.contains(res.smoothing_ratio))
+    throw InputError("resolution.smoothing_ratio", "must be in " + kSmoothingRatio.str());
   if (!(sc.time.cfl > 0 && sc.time.cfl <= 1.0)) throw InputError("time.cfl", "must be in (0, 1]");
   if (!(sc.target.thickness_m > 0)) throw InputError("target.thickness_m", "must be positive");
   if (sc.projectile.shape == Shape::sphere && !(sc.projectile.diameter_m > 0))

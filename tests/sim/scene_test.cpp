@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "sim/scene.hpp"
+#include "sim/sph/limits.hpp"
 
 namespace {
 
@@ -226,7 +227,7 @@ TEST(Scene, BadDecksNameFileLineAndKey) {
   }
   {
     Deck d{std::string(kSphere)};
-    expect_error(d.path(), {"projectile.angle_deg=90"}, {"projectile.angle_deg", "[0, 89]"});
+    expect_error(d.path(), {"projectile.angle_deg=90"}, {"projectile.angle_deg", "[0, 88)"});
     expect_error(d.path(), {"resolution.sph_spacing_m=0.003"},
                  {"resolution.sph_spacing_m", "thickness"});
     expect_error(d.path(), {"resolution.fe_size_m=0.003"}, {"resolution.fe_size_m", "thickness"});
@@ -269,3 +270,59 @@ TEST(Scene, NoStrengthMeansNoThermalSoftening) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 12: the SPH and force-pulse ranges are stated once (sim/sph/limits.hpp,
+// ForcePulseSpec::rise_ok); a value between the old bounds of the loader and the
+// solver is refused by the loader with a one-line message naming the key.
+
+// The loader's message for the scene with overrides; empty if it loads.
+std::string limits_refusal(const std::string& scene, const std::vector<std::string>& overrides) {
+  try {
+    (void)load_scene(scene_path(scene), overrides);
+  } catch (const hvi::InputError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+void expect_refused_naming(const std::string& scene, const std::string& set, const std::string& key,
+                           const std::string& range) {
+  const std::string m = limits_refusal(scene, {set});
+  ASSERT_FALSE(m.empty()) << set << " was accepted";
+  EXPECT_NE(m.find(key), std::string::npos) << m;
+  EXPECT_NE(m.find(range), std::string::npos) << m;
+  EXPECT_EQ(m.find('\n'), std::string::npos) << "not one line: " << m;
+}
+
+}  // namespace
+
+TEST(SceneLimits, TheRangesAreTheStricterOfTheOldOnes) {
+  using hvi::sim::sph::kAngleDeg;
+  using hvi::sim::sph::kSmoothingRatio;
+  EXPECT_TRUE(kSmoothingRatio.contains(1.0));
+  EXPECT_TRUE(kSmoothingRatio.contains(2.0));
+  EXPECT_FALSE(kSmoothingRatio.contains(2.5));
+  EXPECT_FALSE(kSmoothingRatio.contains(0.99));
+  EXPECT_TRUE(kAngleDeg.contains(0.0));
+  EXPECT_TRUE(kAngleDeg.contains(87.9));
+  EXPECT_FALSE(kAngleDeg.contains(88.0));
+  EXPECT_FALSE(kAngleDeg.contains(-1.0));
+  EXPECT_TRUE(hvi::sim::ForcePulseSpec::rise_ok(0.0, 1e-6));
+  EXPECT_FALSE(hvi::sim::ForcePulseSpec::rise_ok(1e-6, 1e-6));
+}
+
+TEST(SceneLimits, ValuesBetweenTheOldBoundsAreRefusedByTheLoader) {
+  // Solver's old bound 3, loader's 2.
+  expect_refused_naming("default", "resolution.smoothing_ratio=2.5", "resolution.smoothing_ratio",
+                        "[1, 2]");
+  // Loader's old bound 89, solver's 88.
+  expect_refused_naming("oblique", "projectile.angle_deg=88.5", "projectile.angle_deg", "[0, 88)");
+  // rise_s == duration_s: the loader accepted it (<=), the FE pulse did not (<).
+  expect_refused_naming("pencil-lead-break", "force.rise_s=2.5e-6", "force.rise_s",
+                        "rise_s < duration_s");
+  // The bounds themselves still load.
+  EXPECT_EQ(limits_refusal("default", {"resolution.smoothing_ratio=2.0"}), "");
+  EXPECT_EQ(limits_refusal("oblique", {"projectile.angle_deg=87.5"}), "");
+}
