@@ -31,6 +31,8 @@
 #include <utility>
 #include <vector>
 
+#include "sim/models/kernel.hpp"
+
 namespace hvi::sim::sph::detail {
 
 // Neighbour data per sorted slot (particles and ghosts), structure of arrays.
@@ -88,6 +90,16 @@ struct PairConstants {
   double alpha, beta;                    // viscosity
   double inv_w_dx;                       // artificial stress: 1 / W(dx)
 };
+
+// The kernel constants for smoothing length h, from the kernel of Eq. 13
+// (models::CubicSpline3D): W = kernel_value(q, kn) and grad_i W = f (x_i - x_j),
+// f = kernel_gradient_factor(r, q, gq1, gq2), q = r ih (below; both checked
+// against CubicSpline3D by tests/sim/sph_pair_kernel_test.cpp).
+inline void set_kernel_constants(PairConstants& k, double h) {
+  const models::CubicSpline3D kern{h};
+  k.h = h, k.ih = 1.0 / h, k.s2 = 4.0 * h * h, k.kn = kern.norm();
+  k.gq1 = k.kn / (h * h), k.gq2 = -0.5 * k.kn * k.ih, k.eta2 = 0.01 * h * h;
+}
 
 // Rates of the real particles, indexed by particle.
 struct Rates {
@@ -260,6 +272,11 @@ template <Isa I>
   const double tq = 2.0 - q;
   return m_in * (gq1 * (-2.0 + 1.5 * q)) + m_out * (gq2 * tq * tq / rs);
 }
+// W itself (q < 2), blended the same way.
+[[gnu::always_inline]] inline double kernel_value(double q, double kn) {
+  const double tq = 2.0 - q, m_in = q < 1.0 ? 1.0 : 0.0, m_out = 1.0 - m_in;
+  return m_in * (kn * (2.0 / 3.0 - q * q + 0.5 * q * q * q)) + m_out * (kn * tq * tq * tq / 6.0);
+}
 
 template <Isa I, bool Str, bool AS, bool XS, bool KC>
 [[gnu::always_inline]] inline void gather_cell(const PassContext& ctx, std::size_t c, Scratch& nb) {
@@ -340,11 +357,8 @@ template <Isa I, bool Str, bool AS, bool XS, bool KC>
       const double rr = std::sqrt(r2);  // vectorised: sim has -fno-math-errno
       const double q = rr * ih;
       const double f = kernel_gradient_factor(rr, q, gq1, gq2);
-      double w = 0.0;  // W itself, blended the same way
-      if constexpr (AS || XS) {
-        const double tq = 2.0 - q, m_in = q < 1.0 ? 1.0 : 0.0, m_out = 1.0 - m_in;
-        w = m_in * (kn * (2.0 / 3.0 - q * q + 0.5 * q * q * q)) + m_out * (kn * tq * tq * tq / 6.0);
-      }
+      double w = 0.0;
+      if constexpr (AS || XS) w = kernel_value(q, kn);
       const double gx = f * dxx, gy = f * dyy, gz = f * dzz;
       const double vx = vxi - VX[j], vy = vyi - VY[j], vz = vzi - VZ[j];
       const double vr = vx * dxx + vy * dyy + vz * dzz;

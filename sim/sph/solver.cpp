@@ -352,11 +352,8 @@ class Solver::Impl {
            P.s[1][i] + P.s[2][i] + P.s[3][i] + P.s[4][i] + P.s[5][i];
   }
   std::size_t nslots() const { return P.size() + g_src.size(); }
-  std::uint64_t key_of(std::uint64_t cx, std::uint64_t cy, std::uint64_t cz) const {
-    return (cz * ncy + cy) * ncx + cx;
-  }
-  std::pair<std::size_t, std::size_t> row(std::size_t from_cell, std::int64_t cx0, std::int64_t cx1,
-                                          std::int64_t cy, std::int64_t cz) const;
+  // The cell list as the passes and sample() look it up (pair_kernel.hpp).
+  detail::CellGrid grid() const;
 };
 
 // ---- setup -----------------------------------------------------------------
@@ -655,11 +652,14 @@ void Solver::Impl::build_cells() {
   ncz = static_cast<std::uint64_t>(ez) + 1;
   keys.resize(ns);
   order.resize(ns);
+  const detail::CellGrid g = grid();
   for (std::size_t s = 0; s < ns; ++s) {
     const auto cx = static_cast<std::uint64_t>((X(s) - x0) / cs);
     const auto cy = static_cast<std::uint64_t>((Y(s) - y0) / cs);
     const auto cz = static_cast<std::uint64_t>((Z(s) - z0) / cs);
-    keys[s] = key_of(std::min(cx, ncx - 1), std::min(cy, ncy - 1), std::min(cz, ncz - 1));
+    keys[s] = g.key_of(static_cast<std::int64_t>(std::min(cx, ncx - 1)),
+                       static_cast<std::int64_t>(std::min(cy, ncy - 1)),
+                       static_cast<std::int64_t>(std::min(cz, ncz - 1)));
     order[s] = static_cast<std::uint32_t>(s);
   }
   const std::uint64_t ncell = ncx * ncy * ncz;
@@ -705,22 +705,6 @@ void Solver::Impl::build_cells() {
   }
 }
 
-// Slots of the cells with x index cx0..cx1 in row (cy, cz), searched from cell
-// from_cell on (all half-stencil rows lie after the current cell).
-std::pair<std::size_t, std::size_t> Solver::Impl::row(std::size_t from_cell, std::int64_t cx0,
-                                                      std::int64_t cx1, std::int64_t cy,
-                                                      std::int64_t cz) const {
-  const auto ka = key_of(static_cast<std::uint64_t>(cx0), static_cast<std::uint64_t>(cy),
-                         static_cast<std::uint64_t>(cz));
-  const auto kb = ka + static_cast<std::uint64_t>(cx1 - cx0);
-  if (dense) return {grid_first[ka], grid_first[kb + 1]};
-  const auto b = std::lower_bound(cell_key.begin() + static_cast<std::ptrdiff_t>(from_cell),
-                                  cell_key.end(), ka);
-  const auto e = std::upper_bound(b, cell_key.end(), kb);
-  return {cell_start[static_cast<std::size_t>(b - cell_key.begin())],
-          cell_start[static_cast<std::size_t>(e - cell_key.begin())]};
-}
-
 template <bool Str>
 void Solver::Impl::pack() {
   const std::size_t n = P.size(), ns = nslots();
@@ -759,6 +743,19 @@ void Solver::Impl::pack() {
 // Gather over the occupied cells (pair_kernel.hpp). Every particle's rates are
 // written by one thread only, so the schedule can be dynamic (a loaded machine
 // deschedules threads unevenly) and the results still do not depend on it.
+detail::CellGrid Solver::Impl::grid() const {
+  detail::CellGrid g{};
+  g.dense = dense;
+  g.grid_first = grid_first.data();
+  g.cell_key = cell_key.data();
+  g.cell_start = cell_start.data();
+  g.ncells = cell_key.size();
+  g.ncx = static_cast<std::int64_t>(ncx);
+  g.ncy = static_cast<std::int64_t>(ncy);
+  g.ncz = static_cast<std::int64_t>(ncz);
+  return g;
+}
+
 detail::PassContext Solver::Impl::pass_context() {
   detail::PassContext ctx{};
   ctx.n = P.size();
@@ -771,23 +768,14 @@ detail::PassContext Solver::Impl::pass_context() {
   d.ghost = sghost.data();
   d.order = order.data();
   auto& g = ctx.g;
-  g.dense = dense;
-  g.grid_first = grid_first.data();
-  g.cell_key = cell_key.data();
-  g.cell_start = cell_start.data();
-  g.ncells = cell_key.size();
-  g.ncx = static_cast<std::int64_t>(ncx);
-  g.ncy = static_cast<std::int64_t>(ncy);
-  g.ncz = static_cast<std::int64_t>(ncz);
+  g = grid();
   if (kernel_correction) {
     g.row_cache = row_cache.data();
     g.row_count = row_count.data();
     g.rows_valid = rows_cached;
   }
-  const models::CubicSpline3D kern{h};
   auto& k = ctx.k;
-  k.h = h, k.ih = 1.0 / h, k.s2 = 4.0 * h * h, k.kn = kern.norm();
-  k.gq1 = k.kn / (h * h), k.gq2 = -0.5 * k.kn * k.ih, k.eta2 = 0.01 * h * h;
+  detail::set_kernel_constants(k, h);
   k.alpha = alpha, k.beta = beta, k.inv_w_dx = inv_w_dx;
   auto& o = ctx.out;
   o.drho = drho.data(), o.ax = ax.data(), o.ay = ay_.data(), o.az = az_.data();
@@ -1269,6 +1257,7 @@ PointSample Solver::sample(double x, double y, double z) const {
     double xj, yj, zj;
   };
   std::vector<Nb> nbs;
+  const detail::CellGrid cells = s.grid();
   for (std::int64_t dz = -2; dz <= 2; ++dz)
     for (std::int64_t dy = -2; dy <= 2; ++dy) {
       const std::int64_t yy = cy + dy, zz = cz + dz;
@@ -1278,7 +1267,7 @@ PointSample Solver::sample(double x, double y, double z) const {
       const std::int64_t x0 = std::max<std::int64_t>(cx - 2, 0),
                          x1 = std::min<std::int64_t>(cx + 2, static_cast<std::int64_t>(s.ncx) - 1);
       if (x0 > x1) continue;
-      const auto r = s.row(0, x0, x1, yy, zz);
+      const auto r = cells.row(x0, x1, yy, zz);
       for (std::size_t k = r.first; k < r.second; ++k) {
         const double ddx = x - s.sx[k], ddy = y - s.sy[k], ddz = z - s.sz[k];
         const double r2 = ddx * ddx + ddy * ddy + ddz * ddz;

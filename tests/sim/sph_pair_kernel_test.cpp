@@ -1,14 +1,70 @@
 // Internals of the SPH pass checked against what they stand for (issue 12).
 //
+// The pair pass evaluates the kernel from its own constants
+// (sim/sph/pair_kernel.hpp: kernel_value, kernel_gradient_factor,
+// set_kernel_constants); it must be the kernel of Eq. 13 as
+// models::CubicSpline3D states it: value, dW/dr and the gradient vector agree
+// to 1e-12 relative over the support, for several h.
+//
 // The blow-up diagnosis (sim/sph/diagnosis.hpp) names the first unusable
 // quantity of the particle, every deviatoric component included.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
+#include "sim/models/kernel.hpp"
 #include "sim/sph/diagnosis.hpp"
+#include "sim/sph/pair_kernel.hpp"
+
+namespace {
+
+double relative_difference(double a, double b) {
+  const double scale = std::max(std::abs(a), std::abs(b));
+  return scale > 0 ? std::abs(a - b) / scale : 0.0;
+}
+
+}  // namespace
+
+TEST(SphPairKernel, AgreesWithTheModelKernelOverTheSupport) {
+  namespace d = hvi::sim::sph::detail;
+  for (double h : {1.3e-5, 1e-4, 1.3e-4, 6.5e-4, 1e-3, 0.02, 1.0}) {
+    d::PairConstants k{};
+    d::set_kernel_constants(k, h);
+    const hvi::sim::models::CubicSpline3D kern{h};
+    EXPECT_EQ(k.s2, kern.support() * kern.support()) << "h " << h;
+    double worst_w = 0, worst_f = 0, worst_g = 0;
+    // r/h from 0 to 1.99 (beyond, the pass excludes the pair by r^2 < s2),
+    // with both sides of q = 1.
+    for (int m = 0; m <= 1990; ++m) {
+      for (double q0 : {m * 1e-3, m * 1e-3 + 3.7e-7}) {
+        const double r = q0 * h;
+        const double q = r * k.ih;  // as the pass computes it
+        const double w = d::kernel_value(q, k.kn);
+        const double f = d::kernel_gradient_factor(r, q, k.gq1, k.gq2);
+        worst_w = std::max(worst_w, relative_difference(w, kern.w(r)));
+        // r = 0 only for coincident particles: there the pass's blend gives
+        // 0 * inf (the outer branch at r = 1e-300) and CubicSpline3D a finite f.
+        if (r > 0) {
+          worst_f = std::max(worst_f, relative_difference(f, kern.grad_factor(r)));
+          // dW/dr = f r and the gradient vector along a slanted direction.
+          worst_f = std::max(worst_f, relative_difference(f * r, kern.dw_dr(r)));
+          const double dx = 0.48 * r, dy = -0.6 * r, dz = 0.64 * r;  // |(dx,dy,dz)| = r
+          double g[3];
+          kern.grad(dx, dy, dz, g);
+          const double mine[3] = {f * dx, f * dy, f * dz};
+          for (int a = 0; a < 3; ++a)
+            worst_g = std::max(worst_g, relative_difference(mine[a], g[a]));
+        }
+      }
+    }
+    EXPECT_LT(worst_w, 1e-12) << "W, h " << h;
+    EXPECT_LT(worst_f, 1e-12) << "1/r dW/dr, dW/dr, h " << h;
+    EXPECT_LT(worst_g, 1e-12) << "grad W, h " << h;
+  }
+}
 
 using hvi::sim::sph::Particles;
 using hvi::sim::sph::detail::bad_quantity;
