@@ -19,6 +19,7 @@
 #include "core/io.hpp"
 #include "core/progress.hpp"
 #include "sim/cpu_clock.hpp"
+#include "sim/fe/grid_locate.hpp"
 #include "sim/fe/solver.hpp"
 #include "sim/hugoniot.hpp"
 #include "sim/output/gauges_h5.hpp"
@@ -162,10 +163,8 @@ const char* source_name(Source s) {
   return "none";
 }
 
-struct FeCell {
-  int i = 0, j = 0, k = 0;
-  double xi = 0.0, eta = 0.0, zeta = 0.0;  // local coordinates in [0, 1]
-};
+// An FE element holding a probe and the probe's local coordinates in it, in [0, 1].
+using FeCell = fe::GridCell;
 
 struct ProbeSlot {
   ProbeSpec spec;
@@ -194,20 +193,11 @@ bool inside_sph_region(const Scene& s, double y, double z, double margin) {
          std::abs(z - s.impact.z_m) <= 0.5 * r.sph_region_z_m - margin;
 }
 
+// The element holding (x, y, z) outside the cut-out (sim/fe/grid_locate.hpp).
 std::optional<FeCell> fe_cell(const fe::Solver& fe, double x, double y, double z) {
   const auto& g = fe.grid();
-  auto locate = [](double v, double v0, double h, int n, int& idx, double& local) {
-    const double u = (v - v0) / h;
-    if (u < -1e-9 || u > n + 1e-9) return false;
-    idx = std::clamp(static_cast<int>(std::floor(u)), 0, n - 1);
-    local = std::clamp(u - idx, 0.0, 1.0);
-    return true;
-  };
-  FeCell c;
-  if (!locate(x, g.x0, g.hx, g.nx, c.i, c.xi) || !locate(y, g.y0, g.hy, g.ny, c.j, c.eta) ||
-      !locate(z, g.z0, g.hz, g.nz, c.k, c.zeta))
-    return std::nullopt;
-  if (g.in_hole(c.j, c.k)) return std::nullopt;
+  auto c = fe::locate_in_grid(g, x, y, z);
+  if (c && g.in_hole(c->j, c->k)) return std::nullopt;
   return c;
 }
 
@@ -233,12 +223,7 @@ class Gauges {
             for (const double sz : {-d, d})
               if (auto c = fe_cell(*m.fe, p.x_m + sx, slot.at.y + sy, slot.at.z + sz)) {
                 // Local coordinates of the probe itself in that cell.
-                auto local = [](double v, double v0, double step, int idx) {
-                  return std::clamp((v - v0) / step - idx, 0.0, 1.0);
-                };
-                c->xi = local(p.x_m, g.x0, g.hx, c->i);
-                c->eta = local(slot.at.y, g.y0, g.hy, c->j);
-                c->zeta = local(slot.at.z, g.z0, g.hz, c->k);
+                fe::set_local_coordinates(g, p.x_m, slot.at.y, slot.at.z, *c);
                 const bool seen = std::any_of(
                     slot.cells.begin(), slot.cells.end(),
                     [&](const FeCell& e) { return e.i == c->i && e.j == c->j && e.k == c->k; });
@@ -255,14 +240,14 @@ class Gauges {
           m.sph->sample(bottom_x(m), slot.at.y, slot.at.z).valid) {
         slot.source = Source::sph;
       } else if (m.fe) {
-        try {
-          // fe::Solver reads a gauge on an element edge or node as the mean of the
-          // elements meeting there.
-          slot.top = m.fe->locate_gauge(q.y_m, q.z_m, fe::Face::top);
-          slot.bottom = m.fe->locate_gauge(q.y_m, q.z_m, fe::Face::bottom);
+        // fe::Solver reads a gauge on an element edge or node as the mean of the
+        // elements meeting there. Off the FE grid or in its cut-out: not covered.
+        auto top = m.fe->find_gauge(q.y_m, q.z_m, fe::Face::top);
+        auto bottom = m.fe->find_gauge(q.y_m, q.z_m, fe::Face::bottom);
+        if (top.covered() && bottom.covered()) {
+          slot.top = std::move(top.handle);
+          slot.bottom = std::move(bottom.handle);
           slot.source = Source::fe;
-        } catch (const InputError&) {
-          // Off the FE grid or in its cut-out: not covered.
         }
       }
       sensors_.push_back(slot);

@@ -13,6 +13,7 @@
 
 #include "core/error.hpp"
 #include "sim/fe/element.hpp"
+#include "sim/fe/grid_locate.hpp"
 
 namespace hvi::sim::fe {
 
@@ -938,14 +939,13 @@ Solver::Solver(const Scene& scene, Options options) : impl_(std::make_unique<Imp
       }
     }
     const double yi = scene.impact.y_m, zi = scene.impact.z_m;
-    const double ey = (yi - g.y0) / g.hy, ez = (zi - g.z0) / g.hz;
-    if (ey < -1e-9 || ey > g.ny + 1e-9 || ez < -1e-9 || ez > g.nz + 1e-9)
-      throw InputError("impact", "the force point lies outside the FE plate");
-    const int j = std::clamp(static_cast<int>(std::floor(ey)), 0, g.ny - 1);
-    const int k = std::clamp(static_cast<int>(std::floor(ez)), 0, g.nz - 1);
+    const auto cy = locate_on_axis(grid_coordinate(yi, g.y0, g.hy), g.ny);
+    const auto cz = locate_on_axis(grid_coordinate(zi, g.z0, g.hz), g.nz);
+    if (!cy || !cz) throw InputError("impact", "the force point lies outside the FE plate");
+    const int j = cy->index, k = cz->index;
     if (g.has_hole() && g.in_hole(j, k))
       throw InputError("force", "the force point lies inside the SPH region");
-    const double eta = std::clamp(ey - j, 0.0, 1.0), zeta = std::clamp(ez - k, 0.0, 1.0);
+    const double eta = cy->local, zeta = cz->local;
     double share = 1.0;
     const double tol = 1e-9;
     if (s.sym_y && std::abs(yi - g.y0) <= tol * g.hy) share *= 0.5;
@@ -1030,15 +1030,15 @@ std::vector<std::string> Solver::effects() const {
   return out;
 }
 
-GaugeHandle Solver::locate_gauge(double y, double z, Face face) const {
+GaugeLookup Solver::find_gauge(double y, double z, Face face) const {
   const Impl& s = *impl_;
   const Grid& g = s.g;
-  const double tol = 1e-9;  // of an element: a point on the plate's edge is on the plate
   // The faces holding (y +- d, z +- d), d a millionth of an element, each once:
   // one inside an element, those meeting at an edge or node otherwise.
   const double d = 1e-6 * std::min(g.hy, g.hz);
-  GaugeHandle h;
-  bool on_grid = false;
+  GaugeLookup out;
+  GaugeHandle& h = out.handle;
+  bool any_on_grid = false;  // a point on the plate's edge is on the plate (kOnGridTol)
   for (const double sy : {-d, d})
     for (const double sz : {-d, d}) {
       // (py, pz) the offset point, (gy, gz) the gauge, both in the modelled part.
@@ -1054,18 +1054,19 @@ GaugeHandle Solver::locate_gauge(double y, double z, Face face) const {
         gz = 2.0 * s.mirror_z - gz;
         sign = -sign;
       }
-      const double ey = (py - g.y0) / g.hy, ez = (pz - g.z0) / g.hz;
-      if (ey < -tol || ey > g.ny + tol || ez < -tol || ez > g.nz + tol) continue;
-      on_grid = true;
-      const int j = std::clamp(static_cast<int>(std::floor(ey)), 0, g.ny - 1);
-      const int k = std::clamp(static_cast<int>(std::floor(ez)), 0, g.nz - 1);
+      const auto cy = locate_on_axis(grid_coordinate(py, g.y0, g.hy), g.ny);
+      const auto cz = locate_on_axis(grid_coordinate(pz, g.z0, g.hz), g.nz);
+      if (!cy || !cz) continue;
+      any_on_grid = true;
+      const int j = cy->index, k = cz->index;
       if (g.has_hole() && g.in_hole(j, k)) continue;
       const int i = face == Face::top ? 0 : g.nx;
       GaugeCell c;
       c.nodes = {g.node(i, j, k), g.node(i, j, k + 1), g.node(i, j + 1, k),
                  g.node(i, j + 1, k + 1)};
-      c.eta = std::clamp((gy - g.y0) / g.hy - j, 0.0, 1.0);
-      c.zeta = std::clamp((gz - g.z0) / g.hz - k, 0.0, 1.0);
+      // The gauge's own local coordinates in that face (clamped to it).
+      c.eta = local_coordinate(grid_coordinate(gy, g.y0, g.hy), j);
+      c.zeta = local_coordinate(grid_coordinate(gz, g.z0, g.hz), k);
       c.sign_yz = sign;
       // A face and its mirror image count as two (their eps_yz cancel on the plane).
       const bool seen = std::any_of(h.cells.begin(), h.cells.end(), [&](const GaugeCell& e) {
@@ -1074,14 +1075,27 @@ GaugeHandle Solver::locate_gauge(double y, double z, Face face) const {
       if (!seen) h.cells.push_back(c);
     }
   if (h.cells.empty()) {
-    if (!on_grid)
-      throw InputError("sensors",
-                       fmt::format("gauge at ({:g}, {:g}) m lies outside the FE plate", y, z));
-    throw InputError("sensors",
-                     fmt::format("gauge at ({:g}, {:g}) m lies inside the SPH region", y, z));
+    out.coverage = any_on_grid ? GaugeCoverage::in_cut_out : GaugeCoverage::off_plate;
+    return out;
   }
   for (auto& c : h.cells) c.weight = 1.0 / static_cast<double>(h.cells.size());
-  return h;
+  out.coverage = GaugeCoverage::covered;
+  return out;
+}
+
+GaugeHandle Solver::locate_gauge(double y, double z, Face face) const {
+  GaugeLookup found = find_gauge(y, z, face);
+  switch (found.coverage) {
+    case GaugeCoverage::covered:
+      break;
+    case GaugeCoverage::off_plate:
+      throw InputError("sensors",
+                       fmt::format("gauge at ({:g}, {:g}) m lies outside the FE plate", y, z));
+    case GaugeCoverage::in_cut_out:
+      throw InputError("sensors",
+                       fmt::format("gauge at ({:g}, {:g}) m lies inside the SPH region", y, z));
+  }
+  return std::move(found.handle);
 }
 
 SurfaceStrain Solver::strain(const GaugeHandle& h) const {

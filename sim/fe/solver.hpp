@@ -148,6 +148,18 @@ struct GaugeHandle {
   std::vector<GaugeCell> cells;
 };
 
+// Whether the FE holds a gauge: covered, or why not.
+enum class GaugeCoverage {
+  covered,
+  off_plate,   // none of its faces is on the FE grid
+  in_cut_out,  // on the grid, but every face is in the cut-out (the SPH region)
+};
+struct GaugeLookup {
+  GaugeCoverage coverage = GaugeCoverage::off_plate;
+  GaugeHandle handle;  // empty unless covered
+  bool covered() const { return coverage == GaugeCoverage::covered; }
+};
+
 struct Energy {
   double kinetic_j = 0.0;
   double strain_j = 0.0;
@@ -206,8 +218,11 @@ class Solver {
   double thickness() const;
 
   SurfaceStrain surface_strain(double y, double z, Face face) const;
-  // The faces meeting at (y, z) within a millionth of an element (GaugeHandle).
-  // InputError when none is on the FE grid outside the cut-out.
+  // The faces meeting at (y, z) within a millionth of an element (GaugeHandle);
+  // not covered (no exception) when none is on the FE grid outside the cut-out.
+  GaugeLookup find_gauge(double y, double z, Face face) const;
+  // find_gauge's handle; InputError (outside the plate, inside the SPH region)
+  // when not covered.
   GaugeHandle locate_gauge(double y, double z, Face face) const;
   SurfaceStrain strain(const GaugeHandle& g) const;  // the weighted mean over its faces
 

@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "sim/cpu_clock.hpp"
+#include "sim/fe/grid_locate.hpp"
 
 namespace hvi::sim::tie {
 
@@ -24,24 +25,19 @@ Coupled::Coupled(sph::Solver& sph, fe::Solver& fe) : sph_(sph), fe_(fe) {
   is_driven_.assign(P.size(), 0);
   std::unordered_map<std::size_t, std::size_t> slot_of;
   bonds_.reserve(driven.size());
-  const double tol = 1e-9;
   for (const std::size_t i : driven) {
     is_driven_[i] = 1;
     Bond b;
     b.x0 = {P.x0[i], P.y0[i], P.z0[i]};
-    const double u[3] = {(b.x0[0] - g.x0) / g.hx, (b.x0[1] - g.y0) / g.hy, (b.x0[2] - g.z0) / g.hz};
+    const auto cell = fe::locate_in_grid(g, b.x0[0], b.x0[1], b.x0[2]);
+    if (!cell)
+      throw InputError("sim::tie",
+                       fmt::format("driven SPH particle {} at ({:g}, {:g}, {:g}) m lies outside "
+                                   "the FE grid",
+                                   i, b.x0[0], b.x0[1], b.x0[2]));
     const int n[3] = {g.nx, g.ny, g.nz};
-    int idx[3];
-    double loc[3];
-    for (int a = 0; a < 3; ++a) {
-      if (u[a] < -tol || u[a] > n[a] + tol)
-        throw InputError("sim::tie",
-                         fmt::format("driven SPH particle {} at ({:g}, {:g}, {:g}) m lies outside "
-                                     "the FE grid",
-                                     i, b.x0[0], b.x0[1], b.x0[2]));
-      idx[a] = std::clamp(static_cast<int>(std::floor(u[a])), 0, n[a] - 1);
-      loc[a] = std::clamp(u[a] - idx[a], 0.0, 1.0);
-    }
+    int idx[3] = {cell->i, cell->j, cell->k};
+    double loc[3] = {cell->xi, cell->eta, cell->zeta};
     // A particle on an element face next to the cut-out belongs to the FE side.
     for (int a = 1; a < 3 && g.has_hole() && g.in_hole(idx[1], idx[2]); ++a) {
       if (loc[a] < 1e-9 && idx[a] > 0) {
