@@ -39,7 +39,7 @@ endfunction()
 
 # Files whose file-local helpers share names with another file's (unity batches).
 set_source_files_properties(dsp/spectrum_test.cpp sim/models_test.cpp locate/auto_speed_test.cpp
-                            sim/tie_timing_test.cpp
+                            sim/tie_timing_test.cpp sim/work_test.cpp
                             PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 hvi_add_tests(core hvi::core)
