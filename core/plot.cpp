@@ -323,7 +323,7 @@ void Figure::marker(double x, double y, Marker shape, const cv::Scalar& bgr, int
 }
 
 void Figure::ellipse(double cx, double cy, double a, double b, double angle_rad,
-                     const cv::Scalar& bgr, int thickness) {
+                     const cv::Scalar& bgr, int thickness, bool dashed) {
   std::vector<double> xs, ys;
   for (int k = 0; k <= 120; ++k) {
     const double t = 2.0 * CV_PI * k / 120.0;
@@ -331,8 +331,8 @@ void Figure::ellipse(double cx, double cy, double a, double b, double angle_rad,
     xs.push_back(cx + u * std::cos(angle_rad) - v * std::sin(angle_rad));
     ys.push_back(cy + u * std::sin(angle_rad) + v * std::cos(angle_rad));
   }
-  line(xs, ys, colour::white, thickness + 2);
-  line(xs, ys, bgr, thickness);
+  if (!dashed) line(xs, ys, colour::white, thickness + 2);
+  line(xs, ys, bgr, thickness, dashed);
 }
 
 void Figure::text(double x, double y, const std::string& label, const cv::Scalar& bgr,

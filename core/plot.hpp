@@ -73,9 +73,10 @@ class Figure {
   // other side of the marker rather than leave the canvas.
   void marker(double x, double y, Marker shape, const cv::Scalar& bgr, int size = 9,
               const std::string& label = {});
-  // Ellipse with semi-axes a (along angle_rad from +x) and b, in data units.
+  // Ellipse with semi-axes a (along angle_rad from +x) and b, in data units;
+  // solid on a white halo, or dashed without one (a second level inside a first).
   void ellipse(double cx, double cy, double a, double b, double angle_rad, const cv::Scalar& bgr,
-               int thickness = 2);
+               int thickness = 2, bool dashed = false);
   void text(double x, double y, const std::string& label, const cv::Scalar& bgr,
             double scale = 0.5);
   struct LegendEntry {

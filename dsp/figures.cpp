@@ -51,21 +51,18 @@ cv::Scalar mode_colour(const std::string& mode) {
 void save_spectrum_png(const std::filesystem::path& path, const std::string& title,
                        const std::vector<SpectrumSeries>& series, double f_max_hz,
                        const SpectrumStyle& style) {
+  // Each series' peak within the plotted band.
+  std::vector<double> peaks;
+  for (const auto& s : series) {
+    double peak = 0.0;
+    for (std::size_t k = 0; k < s.spectrum->f_hz.size() && s.spectrum->f_hz[k] <= f_max_hz; ++k)
+      peak = std::max(peak, s.spectrum->amplitude[k]);
+    peaks.push_back(peak);
+  }
   double y_max = 0.0;
-  for (const auto& s : series) {
-    double peak = 0.0;
-    for (std::size_t k = 0; k < s.spectrum->f_hz.size() && s.spectrum->f_hz[k] <= f_max_hz; ++k)
-      peak = std::max(peak, s.spectrum->amplitude[k]);
-    y_max = std::max(y_max, style.normalise ? 1.0 : peak);
-  }
+  for (double p : peaks) y_max = std::max(y_max, style.normalise ? 1.0 : p);
   if (!(y_max > 0.0)) y_max = 1.0;
-  double weakest = y_max;
-  for (const auto& s : series) {
-    double peak = 0.0;
-    for (std::size_t k = 0; k < s.spectrum->f_hz.size() && s.spectrum->f_hz[k] <= f_max_hz; ++k)
-      peak = std::max(peak, s.spectrum->amplitude[k]);
-    weakest = std::min(weakest, peak);
-  }
+  const double weakest = peaks.empty() ? y_max : *std::min_element(peaks.begin(), peaks.end());
   const bool log_amplitude =
       style.log_amplitude || (!style.normalise && series.size() > 1 && weakest < 0.05 * y_max);
   // Log frequency axis: A0 energy sits at tens of kHz, S0 up to MHz (paper, Figure 5).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <fmt/core.h>
 #include <Eigen/Eigenvalues>
@@ -20,45 +21,39 @@ double nice_length(double target) {
   return 10.0 * p;
 }
 
-// The covariance ellipse of a located point at k sigma (k^2 = 5.991: 95 %), at
-// least min_mm long so a tight one still shows; nothing when the covariance is
-// unusable.
-void draw_ellipse(plot::Figure& fig, const Summary& s, double k, double min_mm,
-                  const cv::Scalar& bgr, bool dashed = false) {
-  const double mm = 1e3;
-  if (!s.covariance_ok || !std::isfinite(s.sigma_y_m) || !std::isfinite(s.sigma_z_m)) return;
+// The 1-sigma axes of the (y, z) covariance (m; angle of the major axis from
+// +y); nothing when the covariance is unusable.
+struct SigmaAxes {
+  double major_m = 0.0, minor_m = 0.0, angle_rad = 0.0;
+};
+std::optional<SigmaAxes> sigma_axes(const Summary& s) {
+  if (!s.covariance_ok || !std::isfinite(s.sigma_y_m) || !std::isfinite(s.sigma_z_m))
+    return std::nullopt;
   Eigen::Matrix2d c;
   c << s.sigma_y_m * s.sigma_y_m, s.cov_yz_m2, s.cov_yz_m2, s.sigma_z_m * s.sigma_z_m;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(c);
-  const double a = k * std::sqrt(std::max(es.eigenvalues()(1), 0.0)) * mm;
-  const double b = k * std::sqrt(std::max(es.eigenvalues()(0), 0.0)) * mm;
   const Eigen::Vector2d major = es.eigenvectors().col(1);
-  if (dashed) {
-    std::vector<double> xs, ys;
-    const double angle = std::atan2(major(1), major(0));
-    for (int i = 0; i <= 120; ++i) {
-      const double t = 2.0 * CV_PI * i / 120.0;
-      const double u = std::max(a, min_mm) * std::cos(t), v = std::max(b, min_mm) * std::sin(t);
-      xs.push_back(s.y_m * mm + u * std::cos(angle) - v * std::sin(angle));
-      ys.push_back(s.z_m * mm + u * std::sin(angle) + v * std::cos(angle));
-    }
-    fig.line(xs, ys, bgr, 2, true);
-    return;
-  }
-  fig.ellipse(s.y_m * mm, s.z_m * mm, std::max(a, min_mm), std::max(b, min_mm),
-              std::atan2(major(1), major(0)), bgr, 2);
+  return SigmaAxes{std::sqrt(std::max(es.eigenvalues()(1), 0.0)),
+                   std::sqrt(std::max(es.eigenvalues()(0), 0.0)), std::atan2(major(1), major(0))};
+}
+
+// The covariance ellipse at k sigma (k^2 = 5.991: 95 %), at least min_mm long so
+// a tight one still shows.
+void draw_ellipse(plot::Figure& fig, const Summary& s, double k, double min_mm,
+                  const cv::Scalar& bgr, bool dashed = false) {
+  const double mm = 1e3;
+  const auto axes = sigma_axes(s);
+  if (!axes) return;
+  fig.ellipse(s.y_m * mm, s.z_m * mm, std::max(k * axes->major_m * mm, min_mm),
+              std::max(k * axes->minor_m * mm, min_mm), axes->angle_rad, bgr, 2, dashed);
 }
 
 constexpr double kSigma95 = 2.4477;  // sqrt(5.991): the 95 % level of a 2-D normal
 
 // The 95 % semi-major axis in mm (0 when unknown).
 double major_95_mm(const Summary& s) {
-  if (!s.covariance_ok || !std::isfinite(s.sigma_y_m) || !std::isfinite(s.sigma_z_m)) return 0.0;
-  const double tr = s.sigma_y_m * s.sigma_y_m + s.sigma_z_m * s.sigma_z_m;
-  const double det =
-      s.sigma_y_m * s.sigma_y_m * s.sigma_z_m * s.sigma_z_m - s.cov_yz_m2 * s.cov_yz_m2;
-  const double l1 = 0.5 * tr + std::sqrt(std::max(0.25 * tr * tr - det, 0.0));
-  return kSigma95 * std::sqrt(l1) * 1e3;
+  const auto axes = sigma_axes(s);
+  return axes ? kSigma95 * axes->major_m * 1e3 : 0.0;
 }
 
 void draw_box(plot::Figure& fig, plot::Range y, plot::Range z, const cv::Scalar& bgr) {
