@@ -22,7 +22,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <numbers>
+#include <vector>
 
 #include "core/material.hpp"
 #include "sim/models/tensor.hpp"
@@ -30,6 +33,39 @@
 namespace hvi::sim::models {
 
 enum class FailureResponse { crack, bulk };
+
+// Where a particle stands: intact; cracked (one crack, its normal in FailureState); failed in
+// bulk (compression only). A particle only moves down this list.
+enum class FailureMode : std::uint8_t { intact, cracked, failed };
+
+// The failure state of every particle, owned with the failure model: the mode and, for a
+// cracked particle, the crack's unit normal (3 per particle, xyz).
+struct FailureState {
+  std::vector<FailureMode> mode;
+  std::vector<double> crack_normal;
+
+  void reset(std::size_t n) {
+    mode.assign(n, FailureMode::intact);
+    crack_normal.assign(3 * n, 0.0);
+  }
+  bool failed(std::size_t i) const { return mode[i] == FailureMode::failed; }
+  bool cracked(std::size_t i) const { return mode[i] == FailureMode::cracked; }
+  std::array<double, 3> normal(std::size_t i) const {
+    return {crack_normal[3 * i], crack_normal[3 * i + 1], crack_normal[3 * i + 2]};
+  }
+};
+
+// The crack turns with the material: dn/dt = W n over dt, W the spin of the velocity
+// gradient L (row-major, L[3a+b] = dv_a/dx_b), then renormalised.
+inline void rotate_with_spin(double* n, const double* L, double dt) {
+  double r[3];
+  for (int a = 0; a < 3; ++a) {
+    r[a] = n[a];
+    for (int c = 0; c < 3; ++c) r[a] += dt * 0.5 * (L[3 * a + c] - L[3 * c + a]) * n[c];
+  }
+  const double inv = 1.0 / std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  for (int a = 0; a < 3; ++a) n[a] = r[a] * inv;
+}
 
 // Eigenvalues of a symmetric 3x3 tensor in descending order (closed form:
 // trigonometric solution of the characteristic cubic; accuracy ~1e-14 of the

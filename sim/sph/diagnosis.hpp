@@ -4,9 +4,12 @@
 // density (not finite or not positive), position, velocity, internal energy,
 // pressure and the six deviatoric stress components (xx yy zz xy xz yz) that
 // is not finite. Internal to sim/sph (solver.cpp; tests/sim/sph_pair_kernel_test.cpp).
+// check_state runs after every step; a state that passes is written, one that
+// does not stops the run before anything of that step reaches the disk.
 #include <cmath>
 #include <cstddef>
 #include <optional>
+#include <string>
 
 #include "sim/sph/solver.hpp"
 
@@ -37,5 +40,15 @@ inline std::optional<BadQuantity> bad_quantity(const Particles& P, std::size_t i
     if (!std::isfinite(b.value)) return b;
   return std::nullopt;
 }
+
+// Throws NumericalError "step <step>, particle i (projectile|target, x= y= z= m), what: v".
+[[noreturn]] void fail_particle(const Particles& P, std::size_t step, std::size_t i,
+                                const char* what, double v);
+
+// Throws for the lowest-numbered particle whose state is unusable (bad_quantity), at `step`.
+void check_state(const Particles& P, std::size_t step, int threads);
+
+// "%.6g" of v, as the messages print numbers.
+std::string format_number(double v);
 
 }  // namespace hvi::sim::sph::detail

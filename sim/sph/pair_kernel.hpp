@@ -8,8 +8,8 @@
 // neighbour list (contiguous accumulators in registers, neighbour data read
 // from structure-of-arrays copies sorted by cell).
 //
-// Internal to sim/sph (included by solver.cpp only). The formulas are those of
-// docs/sph.md, written from particle i's side:
+// Internal to sim/sph (included by pair_pass.cpp and kernel_correction.cpp only). The formulas are
+// those of docs/sph.md, written from particle i's side:
 //   drho_i = sum_j m_j v_ij . g_ij,  a_i = sum_j m_j T_ij g_ij,
 //   de_i = -1/2 sum_j m_j v_ij . (T_ij g_ij),  L_i = -sum_j V_j v_ij (x) g_ij,
 //   T_ij = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I + f_ij^4 (R_i + R_j),
@@ -31,7 +31,10 @@
 #include <utility>
 #include <vector>
 
+#include "sim/models/artificial_stress.hpp"
 #include "sim/models/kernel.hpp"
+#include "sim/models/viscosity.hpp"
+#include "sim/sph/cell_list.hpp"
 
 namespace hvi::sim::sph::detail {
 
@@ -55,40 +58,10 @@ struct SlotData {
   const std::uint32_t* order;  // slot -> particle (>= n: ghost)
 };
 
-// The cell list as the pass sees it.
-struct CellGrid {
-  bool dense;
-  const std::uint32_t* grid_first;  // dense: first slot of every cell, ncell + 1
-  const std::uint64_t* cell_key;    // occupied cells, ascending
-  const std::uint32_t* cell_start;  // first slot of each occupied cell, + end
-  std::size_t ncells;               // occupied
-  std::int64_t ncx, ncy, ncz;
-  // Optional per-cell cache of the stencil rows (25 per cell, with their
-  // count): filled by one pass (rows_valid false), read by the next (true),
-  // so that two passes over the same cells search the rows once.
-  std::pair<std::size_t, std::size_t>* row_cache = nullptr;
-  std::uint8_t* row_count = nullptr;
-  bool rows_valid = false;
-
-  std::uint64_t key_of(std::int64_t cx, std::int64_t cy, std::int64_t cz) const {
-    return static_cast<std::uint64_t>((cz * ncy + cy) * ncx + cx);
-  }
-  // Slots of the cells cx0..cx1 of row (cy, cz): one contiguous range.
-  std::pair<std::size_t, std::size_t> row(std::int64_t cx0, std::int64_t cx1, std::int64_t cy,
-                                          std::int64_t cz) const {
-    const auto ka = key_of(cx0, cy, cz);
-    const auto kb = ka + static_cast<std::uint64_t>(cx1 - cx0);
-    if (dense) return {grid_first[ka], grid_first[kb + 1]};
-    const auto b = std::lower_bound(cell_key, cell_key + ncells, ka);
-    const auto e = std::upper_bound(b, cell_key + ncells, kb);
-    return {cell_start[b - cell_key], cell_start[e - cell_key]};
-  }
-};
-
 struct PairConstants {
   double h, ih, s2, kn, gq1, gq2, eta2;  // kernel: support^2, norm, gradient factors
-  double alpha, beta;                    // viscosity
-  double inv_w_dx;                       // artificial stress: 1 / W(dx)
+  models::MonaghanViscosity viscosity;
+  double inv_w_dx;  // artificial stress: 1 / W(dx)
 };
 
 // The kernel constants for smoothing length h, from the kernel of Eq. 13
@@ -264,11 +237,13 @@ template <Isa I>
 // operands of a select back into branches and then, with the default
 // -ftrapping-math, refuses to if-convert them, which would keep the loop
 // scalar. r is floored for the outer branch only (a particle and its own
-// image on a plane can coincide, q < 1).
+// image on a plane can coincide, q < 1), at 1e-200 m: far below any r of the
+// outer branch (q >= 1, r >= h), and high enough that gq2 / r stays finite for
+// any h above 1e-25 m, so the blend at r = 0 is 0 * finite, not 0 * inf.
 [[gnu::always_inline]] inline double kernel_gradient_factor(double rr, double q, double gq1,
                                                             double gq2) {
   const double m_in = q < 1.0 ? 1.0 : 0.0, m_out = 1.0 - m_in;
-  const double rs = rr > 1e-300 ? rr : 1e-300;
+  const double rs = rr > 1e-200 ? rr : 1e-200;
   const double tq = 2.0 - q;
   return m_in * (gq1 * (-2.0 + 1.5 * q)) + m_out * (gq2 * tq * tq / rs);
 }
@@ -317,7 +292,8 @@ template <Isa I, bool Str, bool AS, bool XS, bool KC>
   const double* __restrict A7 = D.a[7];
   const double* __restrict A8 = D.a[8];
   const double h = K.h, ih = K.ih, s2 = K.s2, kn = K.kn, gq1 = K.gq1, gq2 = K.gq2, eta2 = K.eta2,
-               alpha = K.alpha, beta = K.beta, iwdx = K.inv_w_dx;
+               iwdx = K.inv_w_dx;
+  const models::MonaghanViscosity visc = K.viscosity;
 
   for (std::size_t i = b0; i < b1; ++i) {
     if (D.ghost[i]) continue;
@@ -364,21 +340,27 @@ template <Isa I, bool Str, bool AS, bool XS, bool KC>
       const double vr = vx * dxx + vy * dyy + vz * dzz;
       const double rhoj = RHO[j];
       // Monaghan viscosity for approaching pairs (mu = 0 otherwise).
-      const double mu = h * (vr < 0.0 ? vr : 0.0) / (r2 + eta2);
-      const double pi_ij = (-alpha * 0.5 * (ci + C[j]) * mu + beta * mu * mu) * 2.0 / (rhoi + rhoj);
+      const double mu = models::approach_rate(h, vr, r2, eta2);
+      const double pi_ij = models::viscous_pressure(visc, mu, ci, C[j], rhoi, rhoj);
       s_mu = s_mu > -mu ? s_mu : -mu;
       const double v2 = vx * vx + vy * vy + vz * vz;
       s_v2 = s_v2 > v2 ? s_v2 : v2;
+      // Artificial stress f_ij^4 (R_i + R_j), added to the stress term below.
+      double q0 = 0, q1 = 0, q2 = 0, q3 = 0, q4 = 0, q5 = 0;
+      if constexpr (AS) {
+        const double f4 = models::artificial_stress_weight(w, iwdx);
+        q0 = f4 * (ri0 + R0[j]);
+        if constexpr (Str) {
+          q1 = f4 * (ri1 + R1[j]), q2 = f4 * (ri2 + R2[j]);
+          q3 = f4 * (ri3 + R3[j]), q4 = f4 * (ri4 + R4[j]), q5 = f4 * (ri5 + R5[j]);
+        }
+      }
       double tx, ty, tz;
       if constexpr (KC) {
         // Corrected stress term (C_i + C_j) g; viscosity and artificial stress
         // keep the plain gradient.
         double t0 = -pi_ij, t1 = -pi_ij, t2 = -pi_ij, t3 = 0.0, t4 = 0.0, t5 = 0.0;
-        if constexpr (AS) {
-          const double fr = w * iwdx, f4 = (fr * fr) * (fr * fr);
-          t0 += f4 * (ri0 + R0[j]), t1 += f4 * (ri1 + R1[j]), t2 += f4 * (ri2 + R2[j]);
-          t3 += f4 * (ri3 + R3[j]), t4 += f4 * (ri4 + R4[j]), t5 += f4 * (ri5 + R5[j]);
-        }
+        if constexpr (AS) t0 += q0, t1 += q1, t2 += q2, t3 += q3, t4 += q4, t5 += q5;
         tx = t0 * gx + t3 * gy + t4 * gz + (ai0 + A0[j]) * gx + (ai1 + A1[j]) * gy +
              (ai2 + A2[j]) * gz;
         ty = t3 * gx + t1 * gy + t5 * gz + (ai3 + A3[j]) * gx + (ai4 + A4[j]) * gy +
@@ -388,21 +370,14 @@ template <Isa I, bool Str, bool AS, bool XS, bool KC>
       } else if constexpr (Str) {
         double t0 = ai0 + A0[j], t1 = ai1 + A1[j], t2 = ai2 + A2[j];
         double t3 = ai3 + A3[j], t4 = ai4 + A4[j], t5 = ai5 + A5[j];
-        if constexpr (AS) {
-          const double fr = w * iwdx, f4 = (fr * fr) * (fr * fr);
-          t0 += f4 * (ri0 + R0[j]), t1 += f4 * (ri1 + R1[j]), t2 += f4 * (ri2 + R2[j]);
-          t3 += f4 * (ri3 + R3[j]), t4 += f4 * (ri4 + R4[j]), t5 += f4 * (ri5 + R5[j]);
-        }
+        if constexpr (AS) t0 += q0, t1 += q1, t2 += q2, t3 += q3, t4 += q4, t5 += q5;
         t0 -= pi_ij, t1 -= pi_ij, t2 -= pi_ij;
         tx = t0 * gx + t3 * gy + t4 * gz;
         ty = t3 * gx + t1 * gy + t5 * gz;
         tz = t4 * gx + t5 * gy + t2 * gz;
       } else {
         double t = ai0 + A0[j] - pi_ij;
-        if constexpr (AS) {
-          const double fr = w * iwdx, f4 = (fr * fr) * (fr * fr);
-          t += f4 * (ri0 + R0[j]);
-        }
+        if constexpr (AS) t += q0;
         tx = t * gx, ty = t * gy, tz = t * gz;
       }
       const double mj = M[j];
@@ -433,7 +408,7 @@ template <Isa I, bool Str, bool AS, bool XS, bool KC>
       L[8] = l8;
     }
     o.xs_x[p] = o.eps_xsph * x_x, o.xs_y[p] = o.eps_xsph * x_y, o.xs_z[p] = o.eps_xsph * x_z;
-    o.signal[p] = ci + std::sqrt(s_v2) + 1.2 * (alpha * ci + beta * s_mu);
+    o.signal[p] = models::signal_speed(visc, ci, std::sqrt(s_v2), s_mu);
   }
 }
 

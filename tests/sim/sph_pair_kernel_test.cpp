@@ -45,9 +45,10 @@ TEST(SphPairKernel, AgreesWithTheModelKernelOverTheSupport) {
         const double w = d::kernel_value(q, k.kn);
         const double f = d::kernel_gradient_factor(r, q, k.gq1, k.gq2);
         worst_w = std::max(worst_w, relative_difference(w, kern.w(r)));
-        // r = 0 only for coincident particles: there the pass's blend gives
-        // 0 * inf (the outer branch at r = 1e-300) and CubicSpline3D a finite f.
-        if (r > 0) {
+        ASSERT_TRUE(std::isfinite(f)) << "h " << h << " r " << r;
+        // r = 0 too (a particle and its image on a plane can coincide): the
+        // outer branch, blended away, is evaluated at r = 1e-200 and stays finite.
+        {
           worst_f = std::max(worst_f, relative_difference(f, kern.grad_factor(r)));
           // dW/dr = f r and the gradient vector along a slanted direction.
           worst_f = std::max(worst_f, relative_difference(f * r, kern.dw_dr(r)));

@@ -1,0 +1,192 @@
+// Constitutive update of the SPH particles (constitutive.hpp).
+#include "sim/sph/constitutive.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/models/tensor.hpp"
+
+namespace hvi::sim::sph {
+
+using models::FailureMode;
+using models::Sym6;
+using models::XX, models::YY, models::ZZ;
+
+Constitutive::Constitutive(const Scene& sc, models::FailureResponse response, int threads,
+                           const Particles& P)
+    : models_(pick_models(sc)),
+      artificial_stress_{sc.physics.artificial_stress},
+      crack_response_(response == models::FailureResponse::crack),
+      threads_(threads) {
+  const Material* mats[2] = {&sc.projectile.material, &sc.target.material};
+  for (std::size_t k = 0; k < 2; ++k) {
+    T0_[k] = mats[k]->reference_temperature_k;
+    cv_[k] = mats[k]->specific_heat_j_kg_k > 0 ? mats[k]->specific_heat_j_kg_k : 1.0;
+  }
+  const std::size_t n = P.size();
+  y_hard_.assign(n, 0.0);
+  failure_.reset(n);
+  std::visit(
+      [&](const auto& m) {
+        using Str = typename std::decay_t<decltype(m)>::strength_type;
+        if constexpr (has_strength_v<Str>)
+          for (std::size_t i = 0; i < n; ++i) y_hard_[i] = hardened(m.str[P.material[i]], 0.0);
+      },
+      models_);
+}
+
+void Constitutive::predict(const Particles& P, const Rates& R, const Driven& D, double half,
+                           PredictedState& Q) const {
+  std::visit([&](const auto& m) { predict_with(m, P, R, D, half, Q); }, models_);
+}
+
+void Constitutive::finish(Particles& P, const Rates& R, const Driven& D, double half) {
+  std::visit([&](const auto& m) { finish_with(m, P, R, D, half); }, models_);
+}
+
+template <class M>
+void Constitutive::predict_with(const M& m, const Particles& P, const Rates& R, const Driven& D,
+                                double half, PredictedState& Q) const {
+  using Str = typename M::strength_type;
+  constexpr bool kStr = has_strength_v<Str>;
+  const std::size_t n = P.size();
+  const bool as = artificial_stress_.active();
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const int mat = P.material[i];
+    const double hk = D.moves(i) ? 0.0 : half;
+    Q.vx[i] = P.vx[i] + hk * R.ax[i];
+    Q.vy[i] = P.vy[i] + hk * R.ay[i];
+    Q.vz[i] = P.vz[i] + hk * R.az[i];
+    const double rho = P.rho[i] + half * R.drho[i];
+    const double e = P.e[i] + half * R.de[i];
+    Q.rho[i] = rho;
+    const auto st = models::evaluate(m.eos[mat], rho, e);
+    double p = st.p;
+    const bool bulk = failure_.failed(i);
+    double c2 = st.c2;
+    Sym6 sig{};
+    if constexpr (kStr) {
+      Sym6 s;
+      for (int k = 0; k < 6; ++k) s[k] = P.s[k][i] + half * R.sdot[k][i];
+      const double temp = models::temperature(T0_[mat], cv_[mat], e);
+      const auto gy = strength_of(m.str[mat], p, rho / m.eos[mat].rho0, temp, y_hard_[i]);
+      if (bulk) {
+        s = Sym6{};
+      } else {
+        models::radial_return(s, gy.Y, gy.G);
+      }
+      Q.G[i] = bulk ? 0.0 : gy.G;
+      c2 += 4.0 * Q.G[i] / (3.0 * rho);
+      sig = s;
+    }
+    if (bulk) p = std::max(p, 0.0);
+    sig[XX] -= p, sig[YY] -= p, sig[ZZ] -= p;
+    if constexpr (kStr) {
+      if (failure_.cracked(i)) sig = models::through_crack(sig, failure_.normal(i));
+      const double q = models::trace(sig) / 3.0;
+      for (int k = 0; k < 6; ++k) Q.S[k][i] = sig[k] - (k < 3 ? q : 0.0);
+    }
+    Q.c[i] = std::sqrt(c2);
+    if constexpr (kStr) {
+      for (int k = 0; k < 6; ++k) Q.sigma[k][i] = sig[k];
+    } else {
+      Q.sigma[0][i] = -p;
+    }
+    if (as) {
+      if constexpr (kStr) {
+        const Sym6 r = models::artificial_stress(artificial_stress_, sig, rho);
+        for (int k = 0; k < 6; ++k) Q.R[k][i] = r[k];
+      } else {
+        Q.R[0][i] = models::artificial_pressure(artificial_stress_, p, rho);
+      }
+    }
+  }
+}
+
+void Constitutive::stress_rates(const PredictedState& Q, Rates& R) const {
+  if (!has_strength()) return;
+  const std::size_t n = Q.G.size();
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    Sym6 s;
+    for (int k = 0; k < 6; ++k) s[k] = Q.S[k][i];
+    const Sym6 r = models::jaumann_rate(s, &R.L[9 * i], Q.G[i]);
+    for (int k = 0; k < 6; ++k) R.sdot[k][i] = r[k];
+  }
+}
+
+template <class M>
+void Constitutive::finish_with(const M& m, Particles& P, const Rates& R, const Driven& D,
+                               double half) {
+  using Str = typename M::strength_type;
+  using Fail = typename M::failure_type;
+  constexpr bool kStr = has_strength_v<Str>;
+  constexpr bool kFail = !std::is_same_v<Fail, models::NoFailure>;
+  const std::size_t n = P.size();
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const int mat = P.material[i];
+    if (!D.moves(i)) {
+      P.vx[i] += half * R.ax[i];
+      P.vy[i] += half * R.ay[i];
+      P.vz[i] += half * R.az[i];
+    }
+    P.rho[i] += half * R.drho[i];
+    P.e[i] += half * R.de[i];
+    const double rho = P.rho[i], e = P.e[i];
+    const auto st = models::evaluate(m.eos[mat], rho, e);
+    double p = st.p;
+    const double temp = models::temperature(T0_[mat], cv_[mat], e);
+    P.temperature[i] = temp;
+    Sym6 s{};
+    if constexpr (kStr) {
+      for (int k = 0; k < 6; ++k) s[k] = P.s[k][i] + half * R.sdot[k][i];
+      if (!failure_.failed(i)) {
+        const auto gy = strength_of(m.str[mat], p, rho / m.eos[mat].rho0, temp, y_hard_[i]);
+        const double dep = models::radial_return(s, gy.Y, gy.G);
+        if (dep > 0.0) {
+          P.eps_p[i] += dep;
+          y_hard_[i] = hardened(m.str[mat], P.eps_p[i]);
+        }
+      }
+    }
+    if constexpr (kFail) {
+      FailureMode& mode = failure_.mode[i];
+      if (mode != FailureMode::failed) {
+        Sym6 sig = s;
+        sig[XX] -= p, sig[YY] -= p, sig[ZZ] -= p;
+        if (mode == FailureMode::cracked) {
+          models::rotate_with_spin(&failure_.crack_normal[3 * i], &R.L[9 * i], 2.0 * half);
+          sig = models::through_crack(sig, failure_.normal(i));
+        }
+        if (models::fails(m.fail[mat], sig)) {
+          P.damage[i] = 1.0;
+          // A fluid (no strength model) carries an isotropic stress only: a
+          // crack in it is bulk failure.
+          if (kStr && crack_response_ && mode == FailureMode::intact) {
+            mode = FailureMode::cracked;
+            const auto nv = models::max_principal_direction(sig);
+            for (int k = 0; k < 3; ++k) failure_.crack_normal[3 * i + k] = nv[k];
+            sig = models::through_crack(sig, nv);
+          } else {
+            mode = FailureMode::failed;
+          }
+        }
+        if (mode == FailureMode::cracked) {
+          p = -models::trace(sig) / 3.0;
+          for (int k = 0; k < 6; ++k) s[k] = sig[k] + (k < 3 ? p : 0.0);
+        }
+      }
+    }
+    if (failure_.failed(i)) {
+      s = Sym6{};
+      p = std::max(p, 0.0);
+    }
+    if constexpr (kStr)
+      for (int k = 0; k < 6; ++k) P.s[k][i] = s[k];
+    P.p[i] = p;
+  }
+}
+
+}  // namespace hvi::sim::sph

@@ -1,0 +1,55 @@
+#pragma once
+// The constitutive update of the SPH particles: the composed model set (model_set.hpp) applied
+// particle by particle, with the per-particle state the models keep (the work-hardened yield
+// and the failure state, models/failure.hpp). Three entry points per step:
+// - predict: the state the pair pass reads, v, rho, e, s advanced `half` with the last rates
+//   (half = dt/2; 0 at setup), then EOS, strength (radial return on a copy) and the stress a
+//   failed or cracked particle still carries; sigma, its deviator, c (with 4G/3rho) and the
+//   artificial stress R (models/artificial_stress.hpp);
+// - stress_rates: ds/dt from the new velocity gradient (Jaumann, models/strength.hpp);
+// - finish: the second half kick of v, rho, e, s with the new rates, then EOS, temperature
+//   (Eq. 12), radial return with hardening, and failure (crack or bulk, then permanent).
+// A particle the FE drives (Driven) gets no velocity kick of its own. Each loop is one
+// instantiation per model set: no model the scene does not name is evaluated.
+#include <array>
+#include <vector>
+
+#include "sim/models/artificial_stress.hpp"
+#include "sim/models/failure.hpp"
+#include "sim/sph/fields.hpp"
+#include "sim/sph/model_set.hpp"
+#include "sim/sph/solver.hpp"
+
+namespace hvi::sim::sph {
+
+class Constitutive {
+ public:
+  Constitutive(const Scene& scene, models::FailureResponse response, int threads,
+               const Particles& particles);
+
+  void predict(const Particles& particles, const Rates& rates, const Driven& driven, double half,
+               PredictedState& predicted) const;
+  void stress_rates(const PredictedState& predicted, Rates& rates) const;
+  void finish(Particles& particles, const Rates& rates, const Driven& driven, double half);
+
+  bool has_strength() const { return sph::has_strength(models_); }
+  const AnyModels& models() const { return models_; }
+  const models::FailureState& failure() const { return failure_; }
+
+ private:
+  template <class M>
+  void predict_with(const M& m, const Particles& P, const Rates& R, const Driven& D, double half,
+                    PredictedState& Q) const;
+  template <class M>
+  void finish_with(const M& m, Particles& P, const Rates& R, const Driven& D, double half);
+
+  AnyModels models_;
+  std::array<double, 2> T0_{}, cv_{};
+  models::ArtificialStress artificial_stress_;
+  bool crack_response_ = false;
+  int threads_ = 1;
+  std::vector<double> y_hard_;  // work-hardened yield factor, per particle
+  models::FailureState failure_;
+};
+
+}  // namespace hvi::sim::sph
