@@ -69,6 +69,7 @@ endif()
 if(hvi_python)
   add_subdirectory(python)
 endif()
+include(cmake/HviInstall.cmake)
 
 enable_testing()
 add_subdirectory(tests)

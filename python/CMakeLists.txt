@@ -10,7 +10,8 @@
 pybind11_add_module(hvi_python MODULE NO_EXTRAS
                     module.cpp convert.cpp bind_io.cpp bind_dispersion.cpp bind_signal.cpp
                     bind_locate.cpp bind_simulate.cpp ${PROJECT_SOURCE_DIR}/apps/hvi/inputs.cpp)
-target_link_libraries(hvi_python PRIVATE hvi::dsp hvi::locate hvi::sim hvi::vallen fmt::fmt)
+target_link_libraries(hvi_python PRIVATE hvi_source_root hvi::dsp hvi::locate hvi::sim hvi::vallen
+                                         fmt::fmt)
 target_compile_definitions(hvi_python PRIVATE HVI_VERSION="${PROJECT_VERSION}")
 set(hvi_python_dir ${CMAKE_BINARY_DIR}/python/hvi)
 set_target_properties(hvi_python PROPERTIES OUTPUT_NAME _hvi LIBRARY_OUTPUT_DIRECTORY

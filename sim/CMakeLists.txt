@@ -1,5 +1,7 @@
 file(GLOB_RECURSE sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-hvi_add_module(sim SOURCES ${sim_sources} DEPS hvi::core Eigen3::Eigen OpenMP::OpenMP_CXX)
+file(GLOB_RECURSE sim_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
+hvi_add_module(sim SOURCES ${sim_sources} HEADERS ${sim_headers}
+               DEPS hvi::core Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE_DEPS hvi::core_h5 hvi_hdf5)
 # No code here reads errno; without it GCC keeps sqrt inside vectorised SPH pair loops.
 target_compile_options(hvi_sim PRIVATE -fno-math-errno)
 # The SPH pair pass (every term combination x three instruction sets), the constitutive

@@ -23,7 +23,7 @@ function(hvi_add_tests module)
       set(exe ${module}_heavy_tests)
     endif()
     add_executable(${exe} ${${kind}})
-    target_link_libraries(${exe} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
+    target_link_libraries(${exe} PRIVATE hvi_source_root ${ARGN} GTest::gtest_main GTest::gmock)
     target_compile_definitions(${exe} PRIVATE ${hvi_test_defs})
     if(module STREQUAL "e2e")  # e2e tests run the hvi command itself
       add_dependencies(${exe} hvi)
@@ -42,13 +42,13 @@ set_source_files_properties(dsp/spectrum_test.cpp sim/models_test.cpp locate/aut
                             sim/tie_timing_test.cpp sim/work_test.cpp
                             PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
-hvi_add_tests(core hvi::core)
+hvi_add_tests(core hvi::core hvi::core_h5 hvi::core_plot)
 hvi_add_tests(dsp hvi::dsp)
-hvi_add_tests(locate hvi::locate)
-hvi_add_tests(sim hvi::sim)
+hvi_add_tests(locate hvi::locate hvi::core_plot)
+hvi_add_tests(sim hvi::sim hvi::core_h5)
 hvi_add_tests(vallen hvi::vallen hvi::dsp hvi::locate)
 if(HVI_APPS)
-  hvi_add_tests(e2e hvi::dsp hvi::locate hvi::sim hvi::vallen)
+  hvi_add_tests(e2e hvi::dsp hvi::locate hvi::sim hvi::vallen hvi::core_plot hvi::core_h5)
 
   # ParaView 5.11 (Debian's paraview + python3-paraview) opens the snapshots with its default
   # XDMF reader: a 2 us default run, then tests/paraview/check_xdmf.py under pvpython. Without
@@ -67,6 +67,16 @@ if(HVI_APPS)
     add_test(NAME ParaView.Xdmf COMMAND sh -c "echo '${msg}' >&2; exit 1")
   endif()
   set_tests_properties(ParaView.Xdmf PROPERTIES LABELS paraview TIMEOUT 300)
+endif()
+
+# The installed libraries as another project sees them: cmake --install into a scratch prefix,
+# then tests/install/consumer built with find_package(hvi) and run. Not with the sanitizers (an
+# outside project does not link their runtime).
+if(NOT HVI_SANITIZE)
+  add_test(NAME Install.FindPackageConsumer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/install_check)
+  set_tests_properties(Install.FindPackageConsumer PROPERTIES LABELS install TIMEOUT 600)
 endif()
 
 # The Python module's tests (tests/python, pytest): one ctest entry, label "python",
