@@ -8,7 +8,6 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "sim/fe/solver.hpp"
 
 namespace hvi::sim::fe {
 namespace {

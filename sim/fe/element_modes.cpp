@@ -6,8 +6,8 @@
 #include <complex>
 
 #include "core/error.hpp"
+#include "sim/fe/bloch.hpp"
 #include "sim/fe/element.hpp"
-#include "sim/fe/solver.hpp"
 
 namespace hvi::sim::fe {
 

@@ -1,5 +1,5 @@
 #pragma once
-// Locating a point in the FE grid (sim/fe/solver.hpp Grid): which element holds
+// Locating a point in the FE grid (sim/fe/grid.hpp): which element holds
 // it and where in that element.
 //
 // Why one place: the force point, the gauges (fe::Solver), the probes (the
@@ -27,7 +27,7 @@
 #include <cmath>
 #include <optional>
 
-#include "sim/fe/solver.hpp"
+#include "sim/fe/grid.hpp"
 
 namespace hvi::sim::fe {
 

@@ -1,0 +1,36 @@
+#pragma once
+// The FE far field's knobs that are not part of the scene: the integration
+// rule, the time-step safety, the absorbing layer's shape, the cut-out for the
+// SPH tie, a force history replacing the scene's pulse, threads.
+//
+// Why apart from sim::Scene: they are numerical choices of this solver (tests
+// and studies vary them; the driver sets threads and the tie inset), not a
+// description of the experiment.
+#include <functional>
+
+#include "sim/fe/element.hpp"
+
+namespace hvi::sim::fe {
+
+struct Options {
+  Integration integration = Integration::incompatible_modes;
+  double hourglass_coefficient = 0.05;  // one_point only
+  double safety = 0.9;                  // fraction of the element's critical step 2/omega_max
+  double absorbing_width_m = 0.0;       // 0: 20% of the smaller damped in-plane extent
+  double absorbing_strength = 4.0;      // A in c_max = 3 A cL / w
+  // Verification: both y faces are symmetry planes (a strip carrying
+  // straight-crested, plane-strain waves, as in Rayleigh-Lamb theory).
+  bool strip_y = false;
+  // Cut the SPH region out of the grid when the scene has an SPH near field.
+  bool hole = true;
+  // Shrink the cut-out by this much on each side (the tie: the SPH particles
+  // driven by the FE, within 2h of the region's boundary, must lie inside FE
+  // elements). A hole edge on a symmetry plane stays on the plane.
+  double hole_inset_m = 0.0;
+  // Replaces the pulse of scene.force (force in N as a function of time) when set;
+  // the point and direction stay those of the scene.
+  std::function<double(double)> force_history;
+  int threads = 0;  // 0: OpenMP default from 50,000 elements, 1 below
+};
+
+}  // namespace hvi::sim::fe

@@ -1,0 +1,78 @@
+#pragma once
+// Internal to the FE far field: the state of fe::Solver (its Impl), shared by
+// the files that build it (solver_setup.cpp), step it (solver_step.cpp) and
+// read it (solver.cpp).
+//
+// Why one struct of plain arrays: the step streams over whole node fields
+// (structure of arrays, one vector per component) and the setup steps each fill
+// a few of them; member functions name the steps instead of one long
+// constructor.
+#include <cstddef>
+#include <functional>
+#include <utility>
+#include <vector>
+
+#include "sim/fe/element.hpp"
+#include "sim/fe/force_pulse.hpp"
+#include "sim/fe/gauge.hpp"
+#include "sim/fe/grid.hpp"
+#include "sim/fe/options.hpp"
+#include "sim/fe/solver.hpp"
+#include "sim/scene.hpp"
+
+namespace hvi::sim::fe {
+
+struct Solver::Impl {
+  Options opt;
+  Grid g;
+  double thickness = 0, rho = 0, lambda = 0, mu = 0, cl = 0;
+  double dt_stable = 0, dt_eq14 = 0;
+  detail::WalshBlocks blocks;
+  std::size_t n_nodes = 0, active_elements = 0, massive_nodes = 0;
+  std::vector<double> u[3], v[3], a[3], im[3];  // a: nodal force K u (scratch)
+  std::vector<double> mass;
+  std::vector<double> damp;  // mass-proportional coefficient (1/s); empty when off
+  std::vector<std::size_t> tie;
+  // Element segments per (i, j) line: [kb, ke) pairs.
+  std::vector<std::pair<int, int>> segments_plain, segments_hole;
+  std::vector<std::vector<double>> buffers;  // per thread
+  int threads = 1;
+  // The modelled part of the plate in-plane (from a symmetry plane, if any).
+  double ylo = 0, yhi = 0, zlo = 0, zhi = 0;
+  MirrorPlanes mirrors;   // y: a symmetry plane at y_m (also for strip_y), z likewise
+  bool sym_ymax = false;  // strip_y: the far y face is a symmetry plane too
+  bool absorbing = false;
+  // Loads.
+  bool pulse = false;
+  std::vector<NodalForce> pulse_nodes;  // unit-force weights (x component)
+  std::function<double(double)> history;
+  std::vector<NodalForce> coupling;
+  std::vector<std::ptrdiff_t> coupling_slot;  // node -> index in coupling, or -1
+  // State.
+  double t = 0, dt_last = 0;  // dt_last: the previous step (0 before the first)
+  Energy last;                // energy at the start of the last step
+  std::size_t nsteps = 0;
+  double work = 0, work_ahead = 0, dissipated = 0, initial_energy = 0;
+  std::vector<double> v_ext;  // scratch: v_{n-1/2} of the forced nodes
+
+  // Construction, in this order (solver_setup.cpp); each throws InputError for
+  // what the FE cannot represent.
+  void check_scene(const Scene& scene);         // an FE far field with a plate and sizes > 0
+  void set_material(const Scene& scene);        // Lame constants, c_L, thickness
+  void build_grid(const Scene& scene);          // layers, extents, symmetry planes
+  void cut_out_sph_region(const Scene& scene);  // the hole and the element segments
+  void build_element();                         // Walsh blocks, stable step
+  void lump_masses();                           // masses, constraints, tie nodes
+  void build_absorbing_layer(const Scene& scene);
+  void build_force_pulse(const Scene& scene);
+  void choose_threads();  // and the per-thread line buffers
+
+  // One step (solver_step.cpp).
+  void step(double dt);
+  void internal_forces();  // a[d] = K u (force, before conversion)
+  std::vector<NodalForce> external_forces(double time) const;
+  template <bool Damped>
+  void update(double dt, const std::vector<NodalForce>& ext);
+};
+
+}  // namespace hvi::sim::fe

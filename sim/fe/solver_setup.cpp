@@ -1,0 +1,195 @@
+// Building the FE far field from a scene: the named steps of fe::Solver's
+// constructor (solver_impl.hpp), in the order it calls them.
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "sim/fe/solver_impl.hpp"
+
+namespace hvi::sim::fe {
+
+void Solver::Impl::check_scene(const Scene& scene) {
+  const auto& tg = scene.target;
+  const Material& m = tg.material;
+  if (scene.physics.far_field != FarField::fe)
+    throw InputError("physics.far_field", "the FE solver needs far_field = \"fe\"");
+  if (!(scene.resolution.fe_size_m > 0.0))
+    throw InputError("resolution.fe_size_m", "expected an element size > 0 in m");
+  if (!(tg.thickness_m > 0.0 && tg.size_y_m > 0.0 && tg.size_z_m > 0.0))
+    throw InputError("target", "expected a plate with positive thickness and sizes");
+  if (!(m.density_kg_m3 > 0.0 && m.shear_modulus_pa > 0.0 && m.bulk_sound_speed_m_s > 0.0))
+    throw InputError("target.material", "the FE solver needs density, c0 and G0 > 0");
+}
+
+void Solver::Impl::set_material(const Scene& scene) {
+  const Material& m = scene.target.material;
+  rho = m.density_kg_m3;
+  mu = m.shear_modulus_pa;
+  lambda = m.bulk_modulus_pa() - 2.0 * mu / 3.0;
+  cl = std::sqrt((lambda + 2.0 * mu) / rho);
+  thickness = scene.target.thickness_m;
+}
+
+void Solver::Impl::build_grid(const Scene& scene) {
+  const auto& tg = scene.target;
+  const double h = scene.resolution.fe_size_m;
+  int layers = scene.resolution.fe_layers;
+  if (layers <= 0) layers = std::max(4, static_cast<int>(std::lround(tg.thickness_m / h)));
+  g.nx = layers;
+  g.hx = tg.thickness_m / layers;
+  g.x0 = -0.5 * tg.thickness_m;
+  mirrors.y = scene.physics.symmetry_y || opt.strip_y;
+  sym_ymax = opt.strip_y;
+  mirrors.z = scene.physics.symmetry_z;
+  mirrors.y_m = scene.impact.y_m;
+  mirrors.z_m = scene.impact.z_m;
+  ylo = scene.physics.symmetry_y ? scene.impact.y_m : -0.5 * tg.size_y_m;
+  yhi = 0.5 * tg.size_y_m;
+  zlo = mirrors.z ? scene.impact.z_m : -0.5 * tg.size_z_m;
+  zhi = 0.5 * tg.size_z_m;
+  if (!(yhi > ylo) || !(zhi > zlo))
+    throw InputError("impact", "the symmetry plane leaves no plate to model");
+  g.ny = std::max(1, static_cast<int>(std::lround((yhi - ylo) / h)));
+  g.nz = std::max(1, static_cast<int>(std::lround((zhi - zlo) / h)));
+  g.hy = (yhi - ylo) / g.ny;
+  g.hz = (zhi - zlo) / g.nz;
+  g.y0 = ylo;
+  g.z0 = zlo;
+  if (scene.physics.symmetry_y) mirrors.y_m = ylo;
+  if (mirrors.z) mirrors.z_m = zlo;
+}
+
+void Solver::Impl::cut_out_sph_region(const Scene& scene) {
+  if (scene.physics.near_field == NearField::sph && opt.hole) {
+    const double ry = scene.resolution.sph_region_y_m, rz = scene.resolution.sph_region_z_m;
+    if (!(ry > 0.0 && rz > 0.0))
+      throw InputError("resolution.sph_region_y_m",
+                       "an SPH near field with an FE far field needs a finite SPH region");
+    auto snap = [](double coord, double lo, double hh, int n) {
+      return std::clamp(static_cast<int>(std::lround((coord - lo) / hh)), 0, n);
+    };
+    // The inset applies only where the SPH region ends inside the plate (a tied
+    // edge): a region edge on or beyond the plate's edge or a symmetry plane is no
+    // interface, and the hole stays open to it (no FE strip over untied SPH).
+    const double in = std::max(0.0, opt.hole_inset_m);
+    const double tol = 1e-9 * scene.resolution.fe_size_m;
+    const double ya = scene.impact.y_m - 0.5 * ry, yb = scene.impact.y_m + 0.5 * ry;
+    const double za = scene.impact.z_m - 0.5 * rz, zb = scene.impact.z_m + 0.5 * rz;
+    g.hole_j0 = ya <= ylo + tol ? 0 : snap(ya + in, ylo, g.hy, g.ny);
+    g.hole_j1 = yb >= yhi - tol ? g.ny : snap(yb - in, ylo, g.hy, g.ny);
+    g.hole_k0 = za <= zlo + tol ? 0 : snap(za + in, zlo, g.hz, g.nz);
+    g.hole_k1 = zb >= zhi - tol ? g.nz : snap(zb - in, zlo, g.hz, g.nz);
+    if (g.hole_j1 <= g.hole_j0) g.hole_j1 = std::min(g.ny, g.hole_j0 + 1);
+    if (g.hole_k1 <= g.hole_k0) g.hole_k1 = std::min(g.nz, g.hole_k0 + 1);
+    if (g.hole_j0 == 0 && g.hole_j1 == g.ny && g.hole_k0 == 0 && g.hole_k1 == g.nz)
+      throw InputError("resolution.sph_region_y_m", "the SPH region covers the whole FE plate");
+  }
+  // The element kernel runs over unbroken stretches of a z line: the whole line,
+  // or the parts either side of the hole.
+  segments_plain = {{0, g.nz}};
+  if (g.has_hole()) {
+    if (g.hole_k0 > 0) segments_hole.push_back({0, g.hole_k0});
+    if (g.hole_k1 < g.nz) segments_hole.push_back({g.hole_k1, g.nz});
+  }
+  const std::size_t hole_cols = g.has_hole() ? static_cast<std::size_t>(g.hole_j1 - g.hole_j0) *
+                                                   static_cast<std::size_t>(g.hole_k1 - g.hole_k0)
+                                             : 0;
+  active_elements = static_cast<std::size_t>(g.nx) *
+                    (static_cast<std::size_t>(g.ny) * static_cast<std::size_t>(g.nz) - hole_cols);
+}
+
+void Solver::Impl::build_element() {
+  const auto k24 =
+      element_stiffness(g.hx, g.hy, g.hz, lambda, mu, opt.integration, opt.hourglass_coefficient);
+  blocks = detail::walsh_blocks(k24);
+  const double corner = rho * g.hx * g.hy * g.hz / 8.0;
+  const double w2 = detail::omega_max_squared(k24, corner);
+  dt_stable = opt.safety * 2.0 / std::sqrt(w2);
+  dt_eq14 = std::min({g.hx, g.hy, g.hz}) / cl;
+}
+
+void Solver::Impl::lump_masses() {
+  const double corner = rho * g.hx * g.hy * g.hz / 8.0;
+  n_nodes = g.node_count();
+  for (int d = 0; d < 3; ++d) {
+    u[d].assign(n_nodes, 0.0);
+    v[d].assign(n_nodes, 0.0);
+    a[d].assign(n_nodes, 0.0);
+    im[d].assign(n_nodes, 0.0);
+  }
+  mass.assign(n_nodes, 0.0);
+  for (int j = 0; j <= g.ny; ++j)
+    for (int k = 0; k <= g.nz; ++k) {
+      // The element columns around node column (j, k): a node on the cut-out's
+      // boundary (some in it, some not) is a tie node.
+      int in_hole = 0, active = 0;
+      for (int dj = -1; dj <= 0; ++dj)
+        for (int dk = -1; dk <= 0; ++dk) {
+          const int jj = j + dj, kk = k + dk;
+          if (jj < 0 || jj >= g.ny || kk < 0 || kk >= g.nz) continue;
+          if (g.has_hole() && g.in_hole(jj, kk))
+            ++in_hole;
+          else
+            ++active;
+        }
+      const bool is_tie = in_hole > 0 && active > 0;
+      for (int i = 0; i <= g.nx; ++i) {
+        const int layers_adj = (i > 0) + (i < g.nx);
+        const double mn = corner * layers_adj * active;
+        const std::size_t n = g.node(i, j, k);
+        mass[n] = mn;
+        if (mn > 0.0) {
+          ++massive_nodes;
+          for (int d = 0; d < 3; ++d) im[d][n] = 1.0 / mn;
+          // A symmetry plane holds its normal displacement at zero (infinite mass).
+          if ((mirrors.y && j == 0) || (sym_ymax && j == g.ny)) im[1][n] = 0.0;
+          if (mirrors.z && k == 0) im[2][n] = 0.0;
+        }
+        if (is_tie) tie.push_back(n);
+      }
+    }
+  std::sort(tie.begin(), tie.end());
+  coupling_slot.assign(n_nodes, -1);
+}
+
+void Solver::Impl::build_absorbing_layer(const Scene& scene) {
+  absorbing = scene.physics.absorbing_edges;
+  if (!absorbing) return;
+  const bool ylo_out = !mirrors.y, yhi_out = !sym_ymax, zlo_out = !mirrors.z;
+  double extent = zhi - zlo;
+  if (ylo_out || yhi_out) extent = std::min(extent, yhi - ylo);
+  double w = opt.absorbing_width_m > 0.0 ? opt.absorbing_width_m : 0.2 * extent;
+  w = std::max(w, 4.0 * std::max(g.hy, g.hz));
+  const double cmax = 3.0 * opt.absorbing_strength * cl / w;
+  damp.assign(n_nodes, 0.0);
+  for (int j = 0; j <= g.ny; ++j)
+    for (int k = 0; k <= g.nz; ++k) {
+      const double y = g.y0 + j * g.hy, z = g.z0 + k * g.hz;
+      double depth = zhi - z;
+      if (zlo_out) depth = std::min(depth, z - zlo);
+      if (ylo_out) depth = std::min(depth, y - ylo);
+      if (yhi_out) depth = std::min(depth, yhi - y);
+      if (depth >= w) continue;
+      const double sv = (w - std::max(depth, 0.0)) / w;
+      for (int i = 0; i <= g.nx; ++i) damp[g.node(i, j, k)] = cmax * sv * sv;
+    }
+}
+
+void Solver::Impl::build_force_pulse(const Scene& scene) {
+  if (!scene.force.enabled && !opt.force_history) return;
+  pulse = true;
+  history = opt.force_history ? opt.force_history : pulse_history(scene.force);
+  pulse_nodes = pulse_weights(g, mirrors, scene.impact.y_m, scene.impact.z_m);
+}
+
+void Solver::Impl::choose_threads() {
+  // Small grids run on one thread: a parallel region per step costs more than it
+  // saves there (and far more on a loaded machine, where spinning threads wait).
+  threads = opt.threads > 0 ? opt.threads : active_elements >= 50000 ? omp_get_max_threads() : 1;
+  buffers.assign(static_cast<std::size_t>(threads),
+                 std::vector<double>(24 * static_cast<std::size_t>(g.nz)));
+}
+
+}  // namespace hvi::sim::fe

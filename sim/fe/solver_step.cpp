@@ -1,0 +1,178 @@
+// One explicit step of the FE far field: element forces, loads, leapfrog update.
+#include <omp.h>
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "sim/fe/element_kernel.hpp"
+#include "sim/fe/solver_impl.hpp"
+
+namespace hvi::sim::fe {
+
+void Solver::Impl::step(double dt) {
+  if (!(dt > 0.0) || !std::isfinite(dt))
+    throw NumericalError(fmt::format("fe: step {} got dt = {:g} s", nsteps, dt));
+  const auto ext = external_forces(t);
+  internal_forces();
+  if (absorbing)
+    update<true>(dt, ext);
+  else
+    update<false>(dt, ext);
+  if (nsteps == 0) initial_energy = last.total_j;
+  dt_last = dt;
+  t += dt;
+  ++nsteps;
+}
+
+// Elements of a j colour (every other row) share no nodes, so the rows of one
+// colour scatter their forces in parallel without atomics.
+void Solver::Impl::internal_forces() {
+  const std::size_t N = n_nodes;
+  const int nx = g.nx, ny = g.ny;
+#pragma omp parallel num_threads(threads)
+  {
+#pragma omp for schedule(static)
+    for (std::size_t n = 0; n < N; ++n) a[0][n] = a[1][n] = a[2][n] = 0.0;
+    std::vector<double>& buf = buffers[static_cast<std::size_t>(omp_get_thread_num())];
+    const double* uu[3] = {u[0].data(), u[1].data(), u[2].data()};
+    for (int colour = 0; colour < 2; ++colour) {
+#pragma omp for schedule(static)
+      for (int j = colour; j < ny; j += 2) {
+        const bool holed = g.has_hole() && j >= g.hole_j0 && j < g.hole_j1;
+        const auto& segs = holed ? segments_hole : segments_plain;
+        for (int i = 0; i < nx; ++i) {
+          const std::size_t line[4] = {g.node(i, j, 0), g.node(i, j + 1, 0), g.node(i + 1, j, 0),
+                                       g.node(i + 1, j + 1, 0)};
+          for (const auto& [kb0, ke0] : segs) {
+            const auto kb = static_cast<std::size_t>(kb0), ke = static_cast<std::size_t>(ke0);
+            const std::size_t nk = ke - kb;
+            detail::line_forces(blocks, uu, line, kb, ke, buf.data());
+            for (int d = 0; d < 3; ++d) {
+              double* __restrict f = a[d].data();
+              for (int ab = 0; ab < 4; ++ab) {
+                // Corner n = 4a + 2b + c with (a, b) = (ab >> 1, ab & 1).
+                const int n0 = 4 * (ab >> 1) + 2 * (ab & 1);
+                const double* __restrict b0 =
+                    buf.data() + static_cast<std::size_t>(d * 8 + n0) * nk;
+                const double* __restrict b1 = b0 + nk;
+                double* __restrict fl = f + line[ab] + kb;
+                for (std::size_t q = 0; q < nk; ++q) fl[q] += b0[q];
+                for (std::size_t q = 0; q < nk; ++q) fl[q + 1] += b1[q];
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+std::vector<NodalForce> Solver::Impl::external_forces(double time) const {
+  std::vector<NodalForce> out;
+  if (pulse) {
+    const double F = history(time);
+    if (F != 0.0)
+      for (const auto& p : pulse_nodes)
+        out.push_back({p.node, {F * p.f[0], F * p.f[1], F * p.f[2]}});
+  }
+  for (const auto& c : coupling) out.push_back(c);
+  return out;
+}
+
+// Leapfrog (central difference) update of every node from the forces in a (= K u_n):
+//   v_{n+1/2} = ((1 - c h/2) v_{n-1/2} + h (F_n - K u_n) / m) / (1 + c h/2),
+//   h = (dt_{n-1/2} + dt_{n+1/2}) / 2,  u_{n+1} = u_n + dt v_{n+1/2}.
+// One pass; it also sums the energy at t_n (kinetic 1/2 m v_{n-1/2}.v_{n+1/2}).
+template <bool Damped>
+void Solver::Impl::update(double dt, const std::vector<NodalForce>& ext) {
+  const double h = 0.5 * (dt_last + dt);
+  const bool first = dt_last == 0.0;
+  // External forces enter as negative internal force. The forced nodes' old
+  // velocities are kept for the work (exact v_{n-1/2}: a velocity recomputed from
+  // v_{n+1/2} leaves round-off where it should be exactly zero at a ramp's start).
+  if (v_ext.size() < 3 * ext.size()) v_ext.resize(3 * ext.size());
+  for (std::size_t q = 0; q < ext.size(); ++q) {
+    const auto& e = ext[q];
+    for (int d = 0; d < 3; ++d) {
+      a[d][e.node] -= e.f[static_cast<std::size_t>(d)];
+      v_ext[3 * q + static_cast<std::size_t>(d)] = v[d][e.node];
+    }
+  }
+  double se = 0.0, ke = 0.0, diss = 0.0, w_step = 0.0, w_ahead = 0.0;
+  const std::size_t N = n_nodes;
+  double* __restrict ux = u[0].data();
+  double* __restrict uy = u[1].data();
+  double* __restrict uz = u[2].data();
+  double* __restrict vx = v[0].data();
+  double* __restrict vy = v[1].data();
+  double* __restrict vz = v[2].data();
+  const double* __restrict fx = a[0].data();
+  const double* __restrict fy = a[1].data();
+  const double* __restrict fz = a[2].data();
+  const double* __restrict ix = im[0].data();
+  const double* __restrict iy = im[1].data();
+  const double* __restrict iz = im[2].data();
+  const double* __restrict ms = mass.data();
+  const double* __restrict cd = Damped ? damp.data() : nullptr;
+#pragma omp parallel for simd reduction(+ : se, ke, diss) schedule(static) num_threads(threads)
+  for (std::size_t n = 0; n < N; ++n) {
+    se += ux[n] * fx[n] + uy[n] * fy[n] + uz[n] * fz[n];
+    const double ox = vx[n], oy = vy[n], oz = vz[n];
+    double nx, ny, nz;
+    if constexpr (Damped) {
+      const double c = cd[n], p = 1.0 - 0.5 * h * c, q = 1.0 / (1.0 + 0.5 * h * c);
+      nx = (p * ox - h * fx[n] * ix[n]) * q;
+      ny = (p * oy - h * fy[n] * iy[n]) * q;
+      nz = (p * oz - h * fz[n] * iz[n]) * q;
+      const double va = 0.5 * (ox + nx), vb = 0.5 * (oy + ny), vc = 0.5 * (oz + nz);
+      diss += h * c * ms[n] * (va * va + vb * vb + vc * vc);
+    } else {
+      nx = ox - h * fx[n] * ix[n];
+      ny = oy - h * fy[n] * iy[n];
+      nz = oz - h * fz[n] * iz[n];
+    }
+    ke += ms[n] * (first ? ox * ox + oy * oy + oz * oz : ox * nx + oy * ny + oz * nz);
+    vx[n] = nx;
+    vy[n] = ny;
+    vz[n] = nz;
+    ux[n] += dt * nx;
+    uy[n] += dt * ny;
+    uz[n] += dt * nz;
+  }
+  // Strain energy: 1/2 u.K u with the external part taken back out of a.
+  for (std::size_t q = 0; q < ext.size(); ++q) {
+    const auto& e = ext[q];
+    const std::size_t n = e.node;
+    for (int d = 0; d < 3; ++d) {
+      const double f = e.f[static_cast<std::size_t>(d)];
+      se += (u[d][n] - dt * v[d][n]) * f;  // u_n
+      // Work of the kick at t_n: F_n . (v_{n-1/2} + v_{n+1/2}) / 2 * h. Its second
+      // half, F_n . v_{n+1/2} h / 2, belongs to the interval [t_n, t_{n+1}]: the energy
+      // at t_n (kinetic 1/2 m v_{n-1/2}.v_{n+1/2} + strain) has exactly
+      //   E_{n+1} - E_n = dt v_{n+1/2} . (F_n + F_{n+1}) / 2
+      // (constant dt), so the work reported with it leaves that half out until
+      // the next step; otherwise the balance is off by F_n . v_{n+1/2} h / 2
+      // while a force acts (100 % at the first step of a ramp).
+      const double vnew = v[d][n];
+      const double vold = v_ext[3 * q + static_cast<std::size_t>(d)];
+      w_step += f * 0.5 * vold * h;
+      w_ahead += f * 0.5 * vnew * h;
+    }
+  }
+  last.kinetic_j = 0.5 * ke;
+  last.strain_j = 0.5 * se;
+  work += work_ahead + w_step;  // [t_{n-1}, t_n]: both halves
+  work_ahead = w_ahead;
+  dissipated += diss;
+  last.external_work_j = this->work;
+  last.dissipated_j = dissipated;
+  last.total_j = last.kinetic_j + last.strain_j;
+  if (!std::isfinite(ke) || !std::isfinite(se))
+    throw NumericalError(fmt::format(
+        "fe: non-finite nodal velocity at step {} (t = {:g} s, dt = {:g} s, stable dt = {:g} s)",
+        nsteps + 1, t, dt, dt_stable));
+}
+
+}  // namespace hvi::sim::fe
