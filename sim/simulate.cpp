@@ -19,7 +19,6 @@
 #include "core/io.hpp"
 #include "core/progress.hpp"
 #include "sim/cpu_clock.hpp"
-#include "sim/fe/grid_locate.hpp"
 #include "sim/fe/solver.hpp"
 #include "sim/hugoniot.hpp"
 #include "sim/output/gauges_h5.hpp"
@@ -163,19 +162,13 @@ const char* source_name(Source s) {
   return "none";
 }
 
-// An FE element holding a probe and the probe's local coordinates in it, in [0, 1].
-using FeCell = fe::GridCell;
-
 struct ProbeSlot {
   ProbeSpec spec;
   Mapped at;
   Source source = Source::none;
-  // FE: the cells holding (x +- d, y +- d, z +- d), d a millionth of an element,
-  // each once; the gradient is averaged over them, so a probe on an element
-  // face, edge or node (the mid-plane x = 0 is a node plane with an even
-  // number of layers) reads the elements meeting there, not the one on the
-  // + side. Inside an element this is the point value.
-  std::vector<FeCell> cells;
+  // FE: the elements it is read from (on a face, edge or node, the mean of
+  // those meeting there: fe::ProbeHandle).
+  fe::ProbeHandle fe_cells;
 };
 
 struct SensorSlot {
@@ -193,14 +186,6 @@ bool inside_sph_region(const Scene& s, double y, double z, double margin) {
          std::abs(z - s.impact.z_m) <= 0.5 * r.sph_region_z_m - margin;
 }
 
-// The element holding (x, y, z) outside the cut-out (sim/fe/grid_locate.hpp).
-std::optional<FeCell> fe_cell(const fe::Solver& fe, double x, double y, double z) {
-  const auto& g = fe.grid();
-  auto c = fe::locate_in_grid(g, x, y, z);
-  if (c && g.in_hole(c->j, c->k)) return std::nullopt;
-  return c;
-}
-
 class Gauges {
  public:
   Gauges(const Scene& s, const Model& m) : scene_(s) {
@@ -216,20 +201,8 @@ class Gauges {
           m.sph->sample(p.x_m, slot.at.y, slot.at.z).valid) {
         slot.source = Source::sph;
       } else if (m.fe) {
-        const auto& g = m.fe->grid();
-        const double d = 1e-6 * std::min({g.hx, g.hy, g.hz});
-        for (const double sx : {-d, d})
-          for (const double sy : {-d, d})
-            for (const double sz : {-d, d})
-              if (auto c = fe_cell(*m.fe, p.x_m + sx, slot.at.y + sy, slot.at.z + sz)) {
-                // Local coordinates of the probe itself in that cell.
-                fe::set_local_coordinates(g, p.x_m, slot.at.y, slot.at.z, *c);
-                const bool seen = std::any_of(
-                    slot.cells.begin(), slot.cells.end(),
-                    [&](const FeCell& e) { return e.i == c->i && e.j == c->j && e.k == c->k; });
-                if (!seen) slot.cells.push_back(*c);
-              }
-        if (!slot.cells.empty()) slot.source = Source::fe;
+        slot.fe_cells = m.fe->find_probe(p.x_m, slot.at.y, slot.at.z);
+        if (slot.fe_cells.covered()) slot.source = Source::fe;
       }
       probes_.push_back(slot);
     }
@@ -341,52 +314,11 @@ class Gauges {
   }
 
   void sample_fe_probe(const fe::Solver& fe, const ProbeSlot& p, double* out) const {
-    const auto& g = fe.grid();
-    const auto& mat = scene_.target.material;
-    const double mu = mat.shear_modulus_pa, lambda = mat.bulk_modulus_pa() - 2.0 * mu / 3.0;
-    double grad[3][3] = {};
-    double v[3] = {};
-    const double hs[3] = {g.hx, g.hy, g.hz};
-    const double wc = 1.0 / static_cast<double>(p.cells.size());
-    for (const auto& c : p.cells) {
-      const double loc[3] = {c.xi, c.eta, c.zeta};
-      for (int a = 0; a < 2; ++a)
-        for (int b = 0; b < 2; ++b)
-          for (int d = 0; d < 2; ++d) {
-            const int off[3] = {a, b, d};
-            double n[3], dn[3];
-            for (int ax = 0; ax < 3; ++ax) {
-              n[ax] = off[ax] ? loc[ax] : 1.0 - loc[ax];
-              dn[ax] = (off[ax] ? 1.0 : -1.0) / hs[ax];
-            }
-            const std::size_t node = g.node(c.i + a, c.j + b, c.k + d);
-            const auto u = fe.displacement(node);
-            const auto vel = fe.velocity(node);
-            const double w = wc * n[0] * n[1] * n[2];
-            const double dw[3] = {wc * dn[0] * n[1] * n[2], wc * n[0] * dn[1] * n[2],
-                                  wc * n[0] * n[1] * dn[2]};
-            for (int r = 0; r < 3; ++r) {
-              v[r] += w * vel[r];
-              for (int q = 0; q < 3; ++q) grad[r][q] += u[r] * dw[q];
-            }
-          }
-    }
-    double eps[3][3];
-    for (int r = 0; r < 3; ++r)
-      for (int q = 0; q < 3; ++q) eps[r][q] = 0.5 * (grad[r][q] + grad[q][r]);
-    const double tr = eps[0][0] + eps[1][1] + eps[2][2];
-    auto sig = [&](int r, int q) { return 2.0 * mu * eps[r][q] + (r == q ? lambda * tr : 0.0); };
-    out[0] = -(sig(0, 0) + sig(1, 1) + sig(2, 2)) / 3.0;
-    out[1] = mat.density_kg_m3 / (1.0 + tr);
-    out[2] = v[0];
-    out[3] = v[1];
-    out[4] = v[2];
-    out[5] = sig(0, 0);
-    out[6] = sig(1, 1);
-    out[7] = sig(2, 2);
-    out[8] = sig(0, 1);
-    out[9] = sig(0, 2);
-    out[10] = sig(1, 2);
+    const auto s = fe.probe(p.fe_cells);
+    out[0] = s.p;
+    out[1] = s.rho;
+    for (int c = 0; c < 3; ++c) out[2 + c] = s.velocity[c];
+    for (int c = 0; c < 6; ++c) out[5 + c] = s.stress[c];
     apply_mirror(p.at, out);
   }
 

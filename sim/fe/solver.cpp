@@ -103,6 +103,21 @@ SurfaceStrain Solver::strain(const GaugeHandle& h) const {
   return gauge_strain(impl_->g, impl_->u[1].data(), impl_->u[2].data(), h);
 }
 
+ProbeHandle Solver::find_probe(double x, double y, double z) const {
+  return find_probe_cells(impl_->g, x, y, z);
+}
+
+PointSample Solver::probe(const ProbeHandle& h) const {
+  const Impl& s = *impl_;
+  const double* u[3] = {s.u[0].data(), s.u[1].data(), s.u[2].data()};
+  const double* v[3] = {s.v[0].data(), s.v[1].data(), s.v[2].data()};
+  return probe_cells(s.g, {s.lambda, s.mu, s.rho}, u, v, h);
+}
+
+PointSample Solver::probe(double x, double y, double z) const {
+  return probe(find_probe(x, y, z));
+}
+
 SurfaceStrain Solver::surface_strain(double y, double z, Face face) const {
   return strain(locate_gauge(y, z, face));
 }

@@ -11,7 +11,8 @@
 // The pieces, one header each: grid.hpp (mesh and indexing), grid_locate.hpp
 // (which element holds a point), element.hpp (the brick, integration rules,
 // Walsh blocks), element_kernel.hpp (the line-of-elements force), options.hpp,
-// gauge.hpp (surface strain gauges), force_pulse.hpp (the prescribed pulse),
+// gauge.hpp (surface strain gauges), probe.hpp (a point's strain, stress,
+// velocity), force_pulse.hpp (the prescribed pulse),
 // bloch.hpp (the grid's dispersion); solver_impl.hpp is the solver's state.
 //
 // Maths contract.
@@ -44,6 +45,7 @@
 #include "sim/fe/gauge.hpp"
 #include "sim/fe/grid.hpp"
 #include "sim/fe/options.hpp"
+#include "sim/fe/probe.hpp"
 #include "sim/scene.hpp"
 
 namespace hvi::sim::fe {
@@ -96,6 +98,14 @@ class Solver {
   // when not covered.
   GaugeHandle locate_gauge(double y, double z, Face face) const;
   SurfaceStrain strain(const GaugeHandle& g) const;  // the weighted mean over its faces
+
+  // Strain, stress, velocity at (x, y, z) in model coordinates (probe.hpp);
+  // valid = false, not an exception, off the grid or in the cut-out.
+  PointSample probe(double x, double y, double z) const;
+  // The same in two halves, for a point read at many times: its cells, then the
+  // reading (not covered: valid = false).
+  ProbeHandle find_probe(double x, double y, double z) const;
+  PointSample probe(const ProbeHandle& h) const;
 
   // Node state (index from grid().node()); mass 0 for nodes inside the hole.
   std::array<double, 3> displacement(std::size_t node) const;
