@@ -5,6 +5,7 @@
 // it (see effects()).
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -120,6 +121,15 @@ struct ImpactSpec {
   double z_m = 0.0;
 };
 
+// The first thing wrong with a Scene: the deck key it concerns (dotted name,
+// "sensors.<id>" for a gauge) and what was expected, in the words the loader
+// prints after "file:line: key: ".
+struct SceneProblem {
+  std::string key;
+  std::string what;
+  std::string message() const;  // "key: what"
+};
+
 // Coordinates: the plate's mid-plane is x = 0 (front face x = -thickness/2, the
 // projectile comes from -x); the plate spans y in [-size_y/2, size_y/2] and z in
 // [-size_z/2, size_z/2] (centred on the origin). The SPH near field is the box
@@ -146,10 +156,17 @@ struct Scene {
 
   bool has_projectile() const { return physics.near_field == NearField::sph; }
   bool has_far_field() const { return physics.far_field == FarField::fe; }
+
+  // Nothing when the scene may be run, else its first problem (every range
+  // and combination, stated once per part in sim/scene_validate.hpp).
+  // load_scene returns only valid scenes; code that builds or edits a Scene
+  // in C++ calls this before building a solver.
+  std::optional<SceneProblem> validate() const;
 };
 
-// Reads a deck and applies overrides ("key=value", dotted names). Bad input is
-// an InputError naming the file (and line) or key.
+// Reads a deck and applies overrides ("key=value", dotted names), fills in the
+// defaults the physics named implies, and validates the result. Bad input is
+// an InputError "file:line: key: what was expected" (or "--set key: ...").
 Scene load_scene(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
 
 // What runs, in the vocabulary of summary.json: "sph", "fe", "shock_eos" |

@@ -326,3 +326,38 @@ TEST(SceneLimits, ValuesBetweenTheOldBoundsAreRefusedByTheLoader) {
   EXPECT_EQ(limits_refusal("default", {"resolution.smoothing_ratio=2.0"}), "");
   EXPECT_EQ(limits_refusal("oblique", {"projectile.angle_deg=87.5"}), "");
 }
+
+namespace {
+
+// Issue 12: a Scene built or edited in C++ is refused for the reasons and in the
+// words of the deck loader (Scene::validate, sim/scene_validate.hpp).
+TEST(Scene, ValidateRefusesSceneBuiltInCodeNamingTheKey) {
+  for (const char* n : {"default", "normal", "oblique", "flyer-plate", "pencil-lead-break"}) {
+    SCOPED_TRACE(n);
+    EXPECT_FALSE(load_scene(scene_path(n)).validate().has_value());
+  }
+  Scene s = load_scene(scene_path("default"));
+  s.resolution.smoothing_ratio = 2.5;
+  auto p = s.validate();
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(p->key, "resolution.smoothing_ratio");
+  EXPECT_NE(p->what.find(hvi::sim::sph::kSmoothingRatio.text), std::string::npos) << p->what;
+  // The loader prints the same words after "where: ".
+  const std::string loader = limits_refusal("default", {"resolution.smoothing_ratio=2.5"});
+  EXPECT_NE(loader.find(p->message()), std::string::npos) << loader;
+
+  s = load_scene(scene_path("default"));
+  s.time.cfl = 0.0;
+  p = s.validate();
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(p->message(), "time.cfl: expected (0, 1], got 0");
+
+  s = load_scene(scene_path("default"));
+  s.sensors.push_back(s.sensors.front());
+  p = s.validate();
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(p->key, "sensors." + s.sensors.front().id);
+  EXPECT_NE(p->what.find("duplicate"), std::string::npos);
+}
+
+}  // namespace
