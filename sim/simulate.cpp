@@ -1,10 +1,8 @@
 #include "sim/simulate.hpp"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -19,383 +17,17 @@
 #include "core/io.hpp"
 #include "core/progress.hpp"
 #include "sim/cpu_clock.hpp"
-#include "sim/fe/grid_locate.hpp"
-#include "sim/fe/solver.hpp"
+#include "sim/gauge_sampler.hpp"
+#include "sim/hole.hpp"
 #include "sim/hugoniot.hpp"
 #include "sim/output/gauges_h5.hpp"
 #include "sim/output/plate.hpp"
 #include "sim/output/snapshots.hpp"
-#include "sim/sph/solver.hpp"
-#include "sim/tie/coupled.hpp"
+#include "sim/run_model.hpp"
 
 namespace hvi::sim {
 
 namespace {
-
-// ---------------------------------------------------------------------------
-// Symmetry: the modelled part keeps y >= impact.y (z >= impact.z).
-
-struct Mapped {
-  double y = 0.0, z = 0.0;
-  bool flip_y = false, flip_z = false;
-};
-
-Mapped map_to_model(const Scene& s, double y, double z) {
-  Mapped m{y, z, false, false};
-  if (s.physics.symmetry_y && y < s.impact.y_m) {
-    m.y = 2.0 * s.impact.y_m - y;
-    m.flip_y = true;
-  }
-  if (s.physics.symmetry_z && z < s.impact.z_m) {
-    m.z = 2.0 * s.impact.z_m - z;
-    m.flip_z = true;
-  }
-  return m;
-}
-
-// Eq. 15 along the direction from the impact point to (y, z), th from z.
-double along_path(double eyy, double ezz, double eyz, double dy, double dz) {
-  const double r = std::hypot(dy, dz);
-  if (r <= 0.0) return ezz;
-  const double sn = dy / r, cs = dz / r;
-  return ezz * cs * cs + eyy * sn * sn + 2.0 * eyz * sn * cs;
-}
-
-// ---------------------------------------------------------------------------
-// What runs.
-
-struct Model {
-  const Scene& scene;
-  std::unique_ptr<sph::Solver> sph;
-  std::unique_ptr<fe::Solver> fe;
-  std::unique_ptr<tie::Coupled> tie;  // both: declared last, destroyed first
-
-  Model(const Scene& s, const SimulateOptions& o) : scene(s) {
-    if (s.physics.near_field == NearField::sph) {
-      sph::SolverOptions so;
-      so.threads = o.threads;
-      sph = std::make_unique<sph::Solver>(s, so);
-    }
-    if (s.physics.far_field == FarField::fe) {
-      fe::Options fo;
-      fo.threads = o.threads;
-      // The tie: the SPH band within 2h of the region's edge lies inside FE elements.
-      if (sph) fo.hole_inset_m = tie::hole_inset_m(s, *sph);
-      fe = std::make_unique<fe::Solver>(s, fo);
-    }
-    if (sph && fe) tie = std::make_unique<tie::Coupled>(*sph, *fe);
-  }
-
-  double time() const { return sph ? sph->time() : fe->time(); }
-  double stable_dt() const {
-    if (tie) return tie->stable_dt();
-    double dt = std::numeric_limits<double>::infinity();
-    if (sph) dt = std::min(dt, sph->stable_dt());
-    if (fe) dt = std::min(dt, fe->stable_dt());
-    return dt;
-  }
-  // CPU seconds spent in each solver's (or the tie stepper's) advance.
-  double sph_cpu_s = 0.0, fe_cpu_s = 0.0, coupled_cpu_s = 0.0;
-  void advance(double dt) {
-    if (tie) {
-      CpuScope c(coupled_cpu_s);
-      tie->advance(dt);
-      return;
-    }
-    if (sph) {
-      CpuScope c(sph_cpu_s);
-      sph->advance(dt);
-    }
-    if (fe) {
-      CpuScope c(fe_cpu_s);
-      fe->advance(dt);
-    }
-  }
-  std::vector<std::string> solvers() const {
-    std::vector<std::string> v;
-    if (sph) v.emplace_back("sph");
-    if (fe) v.emplace_back("fe");
-    if (tie) v.emplace_back("tie");
-    return v;
-  }
-  std::size_t steps() const { return sph ? sph->steps() : fe->steps(); }
-  double total_energy() const {
-    if (tie) return tie->energy().total_j;
-    double e = 0.0;
-    if (sph) e += sph->energy().total_j();
-    if (fe) {
-      const auto en = fe->energy();
-      e += en.total_j + en.dissipated_j - en.external_work_j;
-    }
-    return e;
-  }
-  double energy_scale() const {
-    if (tie) return tie->energy().scale_j;
-    double e = 0.0;
-    if (sph) {
-      const auto en = sph->energy();
-      e += en.kinetic_j + en.internal_j;
-    }
-    if (fe) {
-      const auto en = fe->energy();
-      e += std::max(en.total_j, std::abs(en.external_work_j));
-    }
-    return e;
-  }
-};
-
-// ---------------------------------------------------------------------------
-// Gauges: each sample is one flat row of doubles.
-
-constexpr std::size_t kProbeWidth = 11;  // p, rho, vx, vy, vz, s[6]
-constexpr std::size_t kSensorWidth = 8;  // top: yy zz yz path, bottom: yy zz yz path
-
-enum class Source { none, sph, fe };
-const char* source_name(Source s) {
-  switch (s) {
-    case Source::sph:
-      return "sph";
-    case Source::fe:
-      return "fe";
-    case Source::none:
-      break;
-  }
-  return "none";
-}
-
-// An FE element holding a probe and the probe's local coordinates in it, in [0, 1].
-using FeCell = fe::GridCell;
-
-struct ProbeSlot {
-  ProbeSpec spec;
-  Mapped at;
-  Source source = Source::none;
-  // FE: the cells holding (x +- d, y +- d, z +- d), d a millionth of an element,
-  // each once; the gradient is averaged over them, so a probe on an element
-  // face, edge or node (the mid-plane x = 0 is a node plane with an even
-  // number of layers) reads the elements meeting there, not the one on the
-  // + side. Inside an element this is the point value.
-  std::vector<FeCell> cells;
-};
-
-struct SensorSlot {
-  SensorSpec spec;
-  Mapped at;
-  Source source = Source::none;
-  // FE: the faces meeting at the gauge (on an element edge or node, the mean of
-  // the elements there: fe::GaugeHandle).
-  fe::GaugeHandle top, bottom;
-};
-
-bool inside_sph_region(const Scene& s, double y, double z, double margin) {
-  const auto& r = s.resolution;
-  return std::abs(y - s.impact.y_m) <= 0.5 * r.sph_region_y_m - margin &&
-         std::abs(z - s.impact.z_m) <= 0.5 * r.sph_region_z_m - margin;
-}
-
-// The element holding (x, y, z) outside the cut-out (sim/fe/grid_locate.hpp).
-std::optional<FeCell> fe_cell(const fe::Solver& fe, double x, double y, double z) {
-  const auto& g = fe.grid();
-  auto c = fe::locate_in_grid(g, x, y, z);
-  if (c && g.in_hole(c->j, c->k)) return std::nullopt;
-  return c;
-}
-
-class Gauges {
- public:
-  Gauges(const Scene& s, const Model& m) : scene_(s) {
-    const double h = m.sph ? m.sph->smoothing_length() : 0.0;
-    // Tied runs: the band within 2h of the SPH region's edge is driven by the
-    // FE (its kinematics belong to the FE and its kernels are cut at the
-    // edge), so gauges there are sampled from the FE, which holds the band.
-    const double probe_margin = m.tie ? 2.0 * h : 0.0;
-    const double sensor_margin = m.tie ? 2.0 * h : h;
-    for (const auto& p : s.probes) {
-      ProbeSlot slot{p, map_to_model(s, p.y_m, p.z_m), Source::none, {}};
-      if (m.sph && inside_sph_region(s, slot.at.y, slot.at.z, probe_margin) &&
-          m.sph->sample(p.x_m, slot.at.y, slot.at.z).valid) {
-        slot.source = Source::sph;
-      } else if (m.fe) {
-        const auto& g = m.fe->grid();
-        const double d = 1e-6 * std::min({g.hx, g.hy, g.hz});
-        for (const double sx : {-d, d})
-          for (const double sy : {-d, d})
-            for (const double sz : {-d, d})
-              if (auto c = fe_cell(*m.fe, p.x_m + sx, slot.at.y + sy, slot.at.z + sz)) {
-                // Local coordinates of the probe itself in that cell.
-                fe::set_local_coordinates(g, p.x_m, slot.at.y, slot.at.z, *c);
-                const bool seen = std::any_of(
-                    slot.cells.begin(), slot.cells.end(),
-                    [&](const FeCell& e) { return e.i == c->i && e.j == c->j && e.k == c->k; });
-                if (!seen) slot.cells.push_back(*c);
-              }
-        if (!slot.cells.empty()) slot.source = Source::fe;
-      }
-      probes_.push_back(slot);
-    }
-    for (const auto& q : s.sensors) {
-      SensorSlot slot{q, map_to_model(s, q.y_m, q.z_m), Source::none, {}, {}};
-      if (m.sph && inside_sph_region(s, slot.at.y, slot.at.z, sensor_margin) &&
-          m.sph->sample(top_x(m), slot.at.y, slot.at.z).valid &&
-          m.sph->sample(bottom_x(m), slot.at.y, slot.at.z).valid) {
-        slot.source = Source::sph;
-      } else if (m.fe) {
-        // fe::Solver reads a gauge on an element edge or node as the mean of the
-        // elements meeting there. Off the FE grid or in its cut-out: not covered.
-        auto top = m.fe->find_gauge(q.y_m, q.z_m, fe::Face::top);
-        auto bottom = m.fe->find_gauge(q.y_m, q.z_m, fe::Face::bottom);
-        if (top.covered() && bottom.covered()) {
-          slot.top = std::move(top.handle);
-          slot.bottom = std::move(bottom.handle);
-          slot.source = Source::fe;
-        }
-      }
-      sensors_.push_back(slot);
-    }
-  }
-
-  std::size_t width() const {
-    return probes_.size() * kProbeWidth + sensors_.size() * kSensorWidth;
-  }
-  const std::vector<ProbeSlot>& probes() const { return probes_; }
-  const std::vector<SensorSlot>& sensors() const { return sensors_; }
-
-  void sample(const Model& m, double* out) const {
-    for (const auto& p : probes_) {
-      switch (p.source) {
-        case Source::sph:
-          sample_sph_probe(*m.sph, p, out);
-          break;
-        case Source::fe:
-          sample_fe_probe(*m.fe, p, out);
-          break;
-        case Source::none:
-          std::fill(out, out + kProbeWidth, 0.0);
-          break;
-      }
-      out += kProbeWidth;
-    }
-    for (const auto& q : sensors_) {
-      std::array<double, 3> top{}, bottom{};
-      if (q.source == Source::sph) {
-        top = sph_strain(*m.sph, top_x(m), q);
-        bottom = sph_strain(*m.sph, bottom_x(m), q);
-      } else if (q.source == Source::fe) {
-        const auto a = m.fe->strain(q.top), b = m.fe->strain(q.bottom);
-        top = {a.eps_yy, a.eps_zz, a.eps_yz};
-        bottom = {b.eps_yy, b.eps_zz, b.eps_yz};
-      }
-      const double dy = q.spec.y_m - scene_.impact.y_m, dz = q.spec.z_m - scene_.impact.z_m;
-      for (const auto* f : {&top, &bottom}) {
-        out[0] = (*f)[0];
-        out[1] = (*f)[1];
-        out[2] = (*f)[2];
-        out[3] = along_path((*f)[0], (*f)[1], (*f)[2], dy, dz);
-        out += 4;
-      }
-    }
-  }
-
- private:
-  static double top_x(const Model& m) { return m.sph->front_face_x() + 0.5 * m.sph->spacing(); }
-  static double bottom_x(const Model& m) { return m.sph->back_face_x() - 0.5 * m.sph->spacing(); }
-
-  // Strain tensor at the mirror image, mapped back to the gauge's side.
-  static std::array<double, 3> sph_strain(const sph::Solver& sph, double x, const SensorSlot& q) {
-    const auto s = sph.sample(x, q.at.y, q.at.z);
-    if (!s.valid) return {0.0, 0.0, 0.0};
-    const auto& g = s.displacement_gradient;  // du_a/dx_b at [3a + b]
-    double eyz = 0.5 * (g[5] + g[7]);
-    if (q.at.flip_y != q.at.flip_z) eyz = -eyz;
-    return {g[4], g[8], eyz};
-  }
-
-  static void apply_mirror(const Mapped& at, double* out) {
-    // out: p, rho, vx, vy, vz, sxx, syy, szz, sxy, sxz, syz
-    if (at.flip_y) {
-      out[3] = -out[3];
-      out[8] = -out[8];
-      out[10] = -out[10];
-    }
-    if (at.flip_z) {
-      out[4] = -out[4];
-      out[9] = -out[9];
-      out[10] = -out[10];
-    }
-  }
-
-  void sample_sph_probe(const sph::Solver& sph, const ProbeSlot& p, double* out) const {
-    const auto s = sph.sample(p.spec.x_m, p.at.y, p.at.z);
-    if (!s.valid) {
-      // The material left the point (a hole, a spall gap): vacuum.
-      std::fill(out, out + kProbeWidth, 0.0);
-      return;
-    }
-    out[0] = s.p;
-    out[1] = s.rho;
-    out[2] = s.vx;
-    out[3] = s.vy;
-    out[4] = s.vz;
-    for (int c = 0; c < 6; ++c) out[5 + c] = s.stress[c];
-    apply_mirror(p.at, out);
-  }
-
-  void sample_fe_probe(const fe::Solver& fe, const ProbeSlot& p, double* out) const {
-    const auto& g = fe.grid();
-    const auto& mat = scene_.target.material;
-    const double mu = mat.shear_modulus_pa, lambda = mat.bulk_modulus_pa() - 2.0 * mu / 3.0;
-    double grad[3][3] = {};
-    double v[3] = {};
-    const double hs[3] = {g.hx, g.hy, g.hz};
-    const double wc = 1.0 / static_cast<double>(p.cells.size());
-    for (const auto& c : p.cells) {
-      const double loc[3] = {c.xi, c.eta, c.zeta};
-      for (int a = 0; a < 2; ++a)
-        for (int b = 0; b < 2; ++b)
-          for (int d = 0; d < 2; ++d) {
-            const int off[3] = {a, b, d};
-            double n[3], dn[3];
-            for (int ax = 0; ax < 3; ++ax) {
-              n[ax] = off[ax] ? loc[ax] : 1.0 - loc[ax];
-              dn[ax] = (off[ax] ? 1.0 : -1.0) / hs[ax];
-            }
-            const std::size_t node = g.node(c.i + a, c.j + b, c.k + d);
-            const auto u = fe.displacement(node);
-            const auto vel = fe.velocity(node);
-            const double w = wc * n[0] * n[1] * n[2];
-            const double dw[3] = {wc * dn[0] * n[1] * n[2], wc * n[0] * dn[1] * n[2],
-                                  wc * n[0] * n[1] * dn[2]};
-            for (int r = 0; r < 3; ++r) {
-              v[r] += w * vel[r];
-              for (int q = 0; q < 3; ++q) grad[r][q] += u[r] * dw[q];
-            }
-          }
-    }
-    double eps[3][3];
-    for (int r = 0; r < 3; ++r)
-      for (int q = 0; q < 3; ++q) eps[r][q] = 0.5 * (grad[r][q] + grad[q][r]);
-    const double tr = eps[0][0] + eps[1][1] + eps[2][2];
-    auto sig = [&](int r, int q) { return 2.0 * mu * eps[r][q] + (r == q ? lambda * tr : 0.0); };
-    out[0] = -(sig(0, 0) + sig(1, 1) + sig(2, 2)) / 3.0;
-    out[1] = mat.density_kg_m3 / (1.0 + tr);
-    out[2] = v[0];
-    out[3] = v[1];
-    out[4] = v[2];
-    out[5] = sig(0, 0);
-    out[6] = sig(1, 1);
-    out[7] = sig(2, 2);
-    out[8] = sig(0, 1);
-    out[9] = sig(0, 2);
-    out[10] = sig(1, 2);
-    apply_mirror(p.at, out);
-  }
-
-  const Scene& scene_;
-  std::vector<ProbeSlot> probes_;
-  std::vector<SensorSlot> sensors_;
-};
-
-// ---------------------------------------------------------------------------
 
 // Linear interpolation of rows a (time ta) and b (time tb) at t.
 void lerp_row(const std::vector<double>& a, const std::vector<double>& b, double ta, double tb,
@@ -405,101 +37,11 @@ void lerp_row(const std::vector<double>& a, const std::vector<double>& b, double
   for (std::size_t i = 0; i < a.size(); ++i) out[i] = (1.0 - w) * a[i] + w * b[i];
 }
 
-void fill_histories(const Scene& scene, const Gauges& gauges, const std::vector<double>& rows,
-                    std::size_t n, SimulationSummary& out) {
-  const std::size_t w = gauges.width();
-  std::size_t col = 0;
-  const double rho0 = scene.target.material.density_kg_m3;
-  for (const auto& p : gauges.probes()) {
-    ProbeHistory h;
-    h.id = p.spec.id;
-    h.x_m = p.spec.x_m;
-    h.y_m = p.spec.y_m;
-    h.z_m = p.spec.z_m;
-    h.source = source_name(p.source);
-    GaugeSummary g;
-    g.id = h.id;
-    g.kind = "probe";
-    g.x_m = h.x_m;
-    g.y_m = h.y_m;
-    g.z_m = h.z_m;
-    g.covered = p.source != Source::none;
-    g.source = h.source;
-    if (g.covered) {
-      for (std::size_t k = 0; k < n; ++k) {
-        const double* r = &rows[k * w + col];
-        h.pressure_pa.push_back(r[0]);
-        h.density_kg_m3.push_back(r[1]);
-        h.vx_m_s.push_back(r[2]);
-        h.vy_m_s.push_back(r[3]);
-        h.vz_m_s.push_back(r[4]);
-        h.stress_pa.push_back({r[5], r[6], r[7], r[8], r[9], r[10]});
-        g.peak_pressure_pa = std::max(g.peak_pressure_pa, r[0]);
-        if (r[1] > 0.0) g.peak_compression = std::max(g.peak_compression, r[1] / rho0 - 1.0);
-      }
-      if (g.peak_pressure_pa > 0.0)
-        for (std::size_t k = 0; k < n; ++k)
-          if (h.pressure_pa[k] >= 0.5 * g.peak_pressure_pa) {
-            // Interpolate the half-maximum crossing between samples.
-            if (k > 0) {
-              const double p0 = h.pressure_pa[k - 1], p1 = h.pressure_pa[k];
-              const double f = (0.5 * g.peak_pressure_pa - p0) / (p1 - p0);
-              g.arrival_s = out.time_s[k - 1] + f * (out.time_s[k] - out.time_s[k - 1]);
-            } else {
-              g.arrival_s = out.time_s[k];
-            }
-            break;
-          }
-    }
-    out.probes.push_back(std::move(h));
-    out.gauges.push_back(g);
-    col += kProbeWidth;
-  }
-  for (const auto& q : gauges.sensors()) {
-    SensorHistory h;
-    h.id = q.spec.id;
-    h.y_m = q.spec.y_m;
-    h.z_m = q.spec.z_m;
-    h.source = source_name(q.source);
-    GaugeSummary g;
-    g.id = h.id;
-    g.kind = "sensor";
-    g.y_m = h.y_m;
-    g.z_m = h.z_m;
-    g.x_m = -0.5 * scene.target.thickness_m;
-    g.covered = q.source != Source::none;
-    g.source = h.source;
-    if (g.covered) {
-      for (std::size_t k = 0; k < n; ++k) {
-        const double* r = &rows[k * w + col];
-        for (auto [face, off] : {std::pair{&h.top, 0}, std::pair{&h.bottom, 4}}) {
-          face->eps_yy.push_back(r[off]);
-          face->eps_zz.push_back(r[off + 1]);
-          face->eps_yz.push_back(r[off + 2]);
-          face->eps_path.push_back(r[off + 3]);
-          g.peak_strain = std::max(g.peak_strain, std::abs(r[off + 3]));
-        }
-      }
-      if (g.peak_strain > 0.0)
-        for (std::size_t k = 0; k < n; ++k)
-          if (std::max(std::abs(h.top.eps_path[k]), std::abs(h.bottom.eps_path[k])) >=
-              0.1 * g.peak_strain) {
-            g.arrival_s = out.time_s[k];
-            break;
-          }
-      out.traces.traces.push_back({h.id + ".top", h.top.eps_path});
-      out.traces.traces.push_back({h.id + ".bottom", h.bottom.eps_path});
-    }
-    out.sensors.push_back(std::move(h));
-    out.gauges.push_back(g);
-    col += kSensorWidth;
-  }
-}
-
 // All files but summary.json (written last, with the timing of these).
 void write_outputs(const Scene& scene, const SimulationSummary& s,
                    const std::filesystem::path& dir) {
-  output::write_gauges_h5(dir / "gauges.h5", s, scene.time.gauge_rate_hz);
+  output::write_gauges_h5(dir / "gauges.h5", {s.scene, scene.time.gauge_rate_hz, s.interrupted,
+                                              s.time_s, s.probes, s.sensors});
   std::vector<Sensor> covered;
   for (const auto& q : s.sensors)
     if (q.source != "none") covered.push_back({q.id, q.y_m, q.z_m});
@@ -507,106 +49,7 @@ void write_outputs(const Scene& scene, const SimulationSummary& s,
   io::write_traces_csv(dir / "traces.csv", s.traces);
 }
 
-std::atomic<bool> g_interrupt{false};  // set by the signal handler only
-std::atomic<int> g_signal{0};
-std::atomic<int> g_guards{0};
-void on_signal(int sig) {
-  if (g_interrupt.load()) std::signal(sig, SIG_DFL);  // a second ^C kills
-  g_signal.store(sig);
-  g_interrupt.store(true);
-}
-
 }  // namespace
-
-// ---------------------------------------------------------------------------
-
-InterruptGuard::InterruptGuard() {
-  if (g_guards.fetch_add(1) == 0) {
-    g_interrupt.store(false);
-    g_signal.store(0);
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
-  }
-}
-InterruptGuard::~InterruptGuard() {
-  if (g_guards.fetch_sub(1) == 1) {
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
-  }
-}
-const std::atomic<bool>* InterruptGuard::flag() const {
-  return &g_interrupt;
-}
-bool InterruptGuard::requested() const {
-  return g_interrupt.load();
-}
-int InterruptGuard::exit_code() const {
-  return g_interrupt.load() ? 128 + (g_signal.load() ? g_signal.load() : SIGINT) : 0;
-}
-
-nlohmann::json SimulationSummary::to_json() const {
-  nlohmann::json j;
-  j["scene"] = scene;
-  j["scene_file"] = scene_file;
-  j["overrides"] = overrides;
-  if (!scene_as_run_json.empty())
-    j["scene_as_run"] = nlohmann::json::parse(scene_as_run_json, nullptr, false);
-  j["effects"] = effects;
-  j["warnings"] = warnings;
-  j["steps"] = steps;
-  j["wall_s"] = wall_s;
-  j["cpu_s"] = cpu_s;
-  auto opt = [](const std::optional<double>& v) {
-    return v ? nlohmann::json(*v) : nlohmann::json();
-  };
-  auto& timing_j = j["timing_s"];
-  timing_j["sph"] = opt(timing.sph);
-  timing_j["fe"] = opt(timing.fe);
-  timing_j["coupled"] = timing.coupled;
-  timing_j["tie"] = timing.tie;
-  timing_j["setup"] = timing.setup;
-  timing_j["step_control"] = timing.step_control;
-  timing_j["gauges"] = timing.gauges;
-  timing_j["hole"] = timing.hole;
-  timing_j["output"] = timing.output;
-  timing_j["total"] = timing.total;
-  j["solvers"] = solvers;
-  j["sph_steps"] = sph_steps;
-  j["fe_steps"] = fe_steps;
-  j["end_time_s"] = end_time_s;
-  if (first_contact_s) j["first_contact_s"] = *first_contact_s;
-  j["energy_error"] = energy_error;
-  j["particles"] = particles;
-  j["elements"] = elements;
-  j["particle_steps_per_s"] = particle_steps_per_s;
-  j["element_steps_per_s"] = element_steps_per_s;
-  j["interrupted"] = interrupted;
-  if (!stop_reason.empty()) j["stop_reason"] = stop_reason;
-  if (particles > 0) {
-    j["perforated"] = perforated;
-    j["hole_diameter_m"] = hole_diameter_m ? nlohmann::json(*hole_diameter_m) : nlohmann::json();
-    if (maiden_hole_diameter_m) j["maiden_hole_diameter_m"] = *maiden_hole_diameter_m;
-    j["failed_fraction"] = failed_fraction;
-  }
-  auto gs = nlohmann::json::array();
-  for (const auto& g : gauges) {
-    nlohmann::json o;
-    o["id"] = g.id;
-    o["kind"] = g.kind;
-    o["x_m"] = g.x_m;
-    o["y_m"] = g.y_m;
-    o["z_m"] = g.z_m;
-    o["covered"] = g.covered;
-    o["source"] = g.source;
-    o["peak_pressure_pa"] = g.peak_pressure_pa;
-    o["peak_compression"] = g.peak_compression;
-    o["arrival_s"] = g.arrival_s ? nlohmann::json(*g.arrival_s) : nlohmann::json();
-    if (g.kind == "sensor") o["peak_strain"] = g.peak_strain;
-    gs.push_back(o);
-  }
-  j["gauges"] = gs;
-  return j;
-}
 
 SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -616,8 +59,8 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   if (!options.out_dir.empty()) io::ensure_directory(options.out_dir);
 
   const double setup0 = cpu_now();
-  Model model(scene, options);
-  Gauges gauges(scene, model);
+  RunModel model(scene, options.threads);
+  GaugeSampler gauges(scene, model);
   timing.setup = cpu_now() - setup0;
   out.solvers = model.solvers();
 
@@ -625,7 +68,8 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   out.scene_file = scene.file.string();
   out.overrides = scene.overrides;
   out.scene_as_run_json = scene.as_run_json;
-  out.effects = effects(scene);
+  // What the solvers report they run, not what the scene names (a test holds them equal).
+  out.effects = model.effects();
   if (model.sph) out.particles = model.sph->size();
   if (model.fe) out.elements = model.fe->elements();
   if (model.sph && scene.projectile.velocity_m_s > 0.0) {
@@ -818,7 +262,10 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   timing.total = cpu_now() - cpu0;
   out.cpu_s = timing.total;
-  if (!options.out_dir.empty()) io::write_json(options.out_dir / "summary.json", out.to_json());
+  // A caller that extends the summary writes it once itself, unless the run
+  // failed: the summary then never reaches the caller (SimulateOptions).
+  if (!options.out_dir.empty() && (options.write_summary || failure))
+    io::write_json(options.out_dir / "summary.json", out.to_json());
   if (failure) throw NumericalError(*failure);
   return out;
 }

@@ -40,6 +40,35 @@ struct RunArgs {
   bool force = false;
 };
 
+// The simulation's summary.json, written once: with what the pipeline adds
+// (write()), or, when the pipeline ends early (interrupted, an error in the
+// analysis or location), as the simulation left it.
+class SummaryOnExit {
+ public:
+  SummaryOnExit(std::filesystem::path path, const sim::SimulationSummary& summary)
+      : path_(std::move(path)), summary_(summary) {}
+  SummaryOnExit(const SummaryOnExit&) = delete;
+  SummaryOnExit& operator=(const SummaryOnExit&) = delete;
+  ~SummaryOnExit() {
+    if (written_) return;
+    try {
+      write(summary_.to_json());
+    } catch (...) {  // NOLINT(bugprone-empty-catch): an error is already on its way out
+    }
+  }
+  // Before OutputDirectory::finish(), so that outputs.json lists it.
+  void write() { write(summary_.to_json()); }
+  void write(const nlohmann::json& extended) {
+    io::write_json(path_, extended);
+    written_ = true;
+  }
+
+ private:
+  std::filesystem::path path_;
+  const sim::SimulationSummary& summary_;
+  bool written_ = false;
+};
+
 int run_pipeline(const RunArgs& a) {
   const sim::Scene scene = sim::load_scene(a.scene, a.overrides);
   if (!a.force) sim::check_work(scene, a.scene);
@@ -64,12 +93,17 @@ int run_pipeline(const RunArgs& a) {
   sim_options.progress = !a.quiet;
   sim_options.threads = a.threads;
   sim_options.stop = interrupt.flag();
+  // summary.json is written once, below, with the location in it (or as the
+  // simulation left it when a later stage stops the pipeline).
+  sim_options.write_summary = false;
   const sim::SimulationSummary sim_summary = sim::simulate(scene, sim_options);
+  SummaryOnExit summary_on_exit(out / "summary.json", sim_summary);
   for (const auto& w : sim_summary.warnings) fmt::print(stderr, "hvi run: warning: {}\n", w);
   fmt::print("simulated {}: {} steps, {} particles, {} elements, {:.1f} s wall\n", scene.name,
              sim_summary.steps, sim_summary.particles, sim_summary.elements, sim_summary.wall_s);
   if (sim_summary.interrupted) {
     fmt::print(stderr, "hvi: interrupted during the simulation; partial results in {}\n", a.out);
+    summary_on_exit.write();
     out_dir.finish();
     return interrupt.exit_code();
   }
@@ -98,6 +132,7 @@ int run_pipeline(const RunArgs& a) {
   // ^C (or SIGTERM) after the simulation stops between stages: each output is whole.
   if (interrupt.requested()) {
     fmt::print(stderr, "hvi: interrupted after the analysis; results so far in {}\n", a.out);
+    summary_on_exit.write();
     out_dir.finish();
     return interrupt.exit_code();
   }
@@ -131,7 +166,7 @@ int run_pipeline(const RunArgs& a) {
   summary["location"] = location;
   summary["error_m"] = error_m;
   summary["images"] = {{"location", "image.png"}, {"analysis", "analysis/"}};
-  io::write_json(out / "summary.json", summary);
+  summary_on_exit.write(summary);
   out_dir.finish();
   for (const auto& w : where.warnings) fmt::print(stderr, "hvi run: warning: {}\n", w);
   if (sim_summary.first_contact_s)

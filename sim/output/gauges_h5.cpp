@@ -2,6 +2,7 @@
 
 #include <H5Cpp.h>
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,7 @@ void attr_string(H5::H5Object& obj, const std::string& name, const std::string& 
   obj.createAttribute(name, type, scalar).write(type, v.empty() ? std::string(" ") : v);
 }
 
-void dataset(H5::Group& g, const std::string& name, const std::vector<double>& v,
+void dataset(H5::Group& g, const std::string& name, std::span<const double> v,
              hsize_t columns = 1) {
   const hsize_t rows = columns ? v.size() / columns : 0;
   const hsize_t dims[2] = {rows, columns};
@@ -44,12 +45,11 @@ void face(H5::Group& parent, const std::string& name, const FaceStrain& f) {
 
 }  // namespace
 
-void write_gauges_h5(const std::filesystem::path& path, const SimulationSummary& s,
-                     double gauge_rate_hz) {
+void write_gauges_h5(const std::filesystem::path& path, const GaugesFile& s) {
   io::write_h5_atomically(path, [&](H5::H5File& h5) {
     H5::Group root = h5.openGroup("/");
     attr_string(root, "scene", s.scene);
-    attr_double(root, "gauge_rate_hz", gauge_rate_hz);
+    attr_double(root, "gauge_rate_hz", s.gauge_rate_hz);
     attr_double(root, "interrupted", s.interrupted ? 1.0 : 0.0);
     dataset(root, "time_s", s.time_s);
     H5::Group probes = h5.createGroup("probes");

@@ -11,12 +11,23 @@
 // x_m (probes), y_m, z_m, source ("sph", "fe" or "none"). A gauge that is not
 // covered has its group and attributes but no datasets.
 #include <filesystem>
+#include <span>
+#include <string>
 
-#include "sim/simulate.hpp"
+#include "sim/gauge_record.hpp"
 
 namespace hvi::sim::output {
 
-void write_gauges_h5(const std::filesystem::path& path, const SimulationSummary& summary,
-                     double gauge_rate_hz);
+// What gauges.h5 holds, borrowed from the run's summary for the call.
+struct GaugesFile {
+  const std::string& scene;
+  double gauge_rate_hz = 0.0;
+  bool interrupted = false;
+  std::span<const double> time_s;
+  std::span<const ProbeHistory> probes;
+  std::span<const SensorHistory> sensors;
+};
+
+void write_gauges_h5(const std::filesystem::path& path, const GaugesFile& gauges);
 
 }  // namespace hvi::sim::output

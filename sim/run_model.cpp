@@ -1,0 +1,111 @@
+#include "sim/run_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sim/cpu_clock.hpp"
+#include "sim/effects.hpp"
+
+namespace hvi::sim {
+
+RunModel::RunModel(const Scene& s, int threads) : scene(s) {
+  if (s.physics.near_field == NearField::sph) {
+    sph::SolverOptions so;
+    so.threads = threads;
+    sph = std::make_unique<sph::Solver>(s, so);
+  }
+  if (s.physics.far_field == FarField::fe) {
+    fe::Options fo;
+    fo.threads = threads;
+    // The tie: the SPH band within 2h of the region's edge lies inside FE elements.
+    if (sph) fo.hole_inset_m = tie::hole_inset_m(s, *sph);
+    fe = std::make_unique<fe::Solver>(s, fo);
+  }
+  if (sph && fe) tie = std::make_unique<tie::Coupled>(*sph, *fe);
+}
+
+double RunModel::time() const {
+  return sph ? sph->time() : fe->time();
+}
+
+double RunModel::stable_dt() const {
+  if (tie) return tie->stable_dt();
+  double dt = std::numeric_limits<double>::infinity();
+  if (sph) dt = std::min(dt, sph->stable_dt());
+  if (fe) dt = std::min(dt, fe->stable_dt());
+  return dt;
+}
+
+void RunModel::advance(double dt) {
+  if (tie) {
+    CpuScope c(coupled_cpu_s);
+    tie->advance(dt);
+    return;
+  }
+  if (sph) {
+    CpuScope c(sph_cpu_s);
+    sph->advance(dt);
+  }
+  if (fe) {
+    CpuScope c(fe_cpu_s);
+    fe->advance(dt);
+  }
+}
+
+std::vector<std::string> RunModel::solvers() const {
+  std::vector<std::string> v;
+  if (sph) v.emplace_back("sph");
+  if (fe) v.emplace_back("fe");
+  if (tie) v.emplace_back("tie");
+  return v;
+}
+
+std::size_t RunModel::steps() const {
+  return sph ? sph->steps() : fe->steps();
+}
+
+double RunModel::total_energy() const {
+  if (tie) return tie->energy().total_j;
+  double e = 0.0;
+  if (sph) e += sph->energy().total_j();
+  if (fe) {
+    const auto en = fe->energy();
+    e += en.total_j + en.dissipated_j - en.external_work_j;
+  }
+  return e;
+}
+
+double RunModel::energy_scale() const {
+  if (tie) return tie->energy().scale_j;
+  double e = 0.0;
+  if (sph) {
+    const auto en = sph->energy();
+    e += en.kinetic_j + en.internal_j;
+  }
+  if (fe) {
+    const auto en = fe->energy();
+    e += std::max(en.total_j, std::abs(en.external_work_j));
+  }
+  return e;
+}
+
+std::vector<std::string> RunModel::effects() const {
+  std::vector<std::vector<std::string>> reports;
+  if (sph) reports.push_back(sph->effects());
+  if (fe) {
+    std::vector<std::string> far = fe->effects();
+    // fe::Solver::effects() names neither its material model nor the mirror
+    // planes it is built with (the scene's, as sim/fe/solver.hpp states);
+    // the driver says them for it. A far field alone is the linear-elastic
+    // plate; beside SPH the near field's model is the one reported.
+    if (!sph) far.emplace_back("linear_elastic");
+    if (scene.physics.symmetry_y) far.emplace_back("symmetry_y");
+    if (scene.physics.symmetry_z) far.emplace_back("symmetry_z");
+    reports.push_back(std::move(far));
+  }
+  if (tie) reports.push_back({"sph_fe_tie"});
+  return merge_effects(reports);
+}
+
+}  // namespace hvi::sim

@@ -1,0 +1,48 @@
+#pragma once
+// The solvers a scene names, built and stepped as one model: the SPH near
+// field, the FE far field and, when both run, the tie that couples them
+// (docs/tie.md). Why a unit of its own: the driver's stepping loop, the gauge
+// sampler and the effects report all ask "what runs and where is it now"
+// without caring which solvers that is.
+//
+// Contract: built from a valid Scene (Scene::validate()); at least one solver
+// exists. time(), steps() are the leading solver's (SPH if built); advance(dt)
+// moves every solver by dt (through the tie when coupled) and adds its CPU
+// time to the *_cpu_s counters. effects() is what the built solvers report
+// they run, in the summary's vocabulary and order (sim/effects.hpp).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/fe/solver.hpp"
+#include "sim/scene.hpp"
+#include "sim/sph/solver.hpp"
+#include "sim/tie/coupled.hpp"
+
+namespace hvi::sim {
+
+struct RunModel {
+  const Scene& scene;
+  std::unique_ptr<sph::Solver> sph;
+  std::unique_ptr<fe::Solver> fe;
+  std::unique_ptr<tie::Coupled> tie;  // both: declared last, destroyed first
+
+  // threads: OpenMP threads per solver (0: the solvers' default).
+  RunModel(const Scene& s, int threads);
+
+  double time() const;
+  double stable_dt() const;
+  // CPU seconds spent in each solver's (or the tie stepper's) advance.
+  double sph_cpu_s = 0.0, fe_cpu_s = 0.0, coupled_cpu_s = 0.0;
+  void advance(double dt);
+  // The solvers built: "sph", "fe", "tie".
+  std::vector<std::string> solvers() const;
+  std::size_t steps() const;
+  // Energy bookkeeping for the drift check: the conserved total and its scale.
+  double total_energy() const;
+  double energy_scale() const;
+  // summary.json's "effects": the solvers' own reports, merged.
+  std::vector<std::string> effects() const;
+};
+
+}  // namespace hvi::sim

@@ -1,0 +1,71 @@
+#include "sim/summary.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace hvi::sim {
+
+nlohmann::json SimulationSummary::to_json() const {
+  nlohmann::json j;
+  j["scene"] = scene;
+  j["scene_file"] = scene_file;
+  j["overrides"] = overrides;
+  if (!scene_as_run_json.empty())
+    j["scene_as_run"] = nlohmann::json::parse(scene_as_run_json, nullptr, false);
+  j["effects"] = effects;
+  j["warnings"] = warnings;
+  j["steps"] = steps;
+  j["wall_s"] = wall_s;
+  j["cpu_s"] = cpu_s;
+  auto opt = [](const std::optional<double>& v) {
+    return v ? nlohmann::json(*v) : nlohmann::json();
+  };
+  auto& timing_j = j["timing_s"];
+  timing_j["sph"] = opt(timing.sph);
+  timing_j["fe"] = opt(timing.fe);
+  timing_j["coupled"] = timing.coupled;
+  timing_j["tie"] = timing.tie;
+  timing_j["setup"] = timing.setup;
+  timing_j["step_control"] = timing.step_control;
+  timing_j["gauges"] = timing.gauges;
+  timing_j["hole"] = timing.hole;
+  timing_j["output"] = timing.output;
+  timing_j["total"] = timing.total;
+  j["solvers"] = solvers;
+  j["sph_steps"] = sph_steps;
+  j["fe_steps"] = fe_steps;
+  j["end_time_s"] = end_time_s;
+  if (first_contact_s) j["first_contact_s"] = *first_contact_s;
+  j["energy_error"] = energy_error;
+  j["particles"] = particles;
+  j["elements"] = elements;
+  j["particle_steps_per_s"] = particle_steps_per_s;
+  j["element_steps_per_s"] = element_steps_per_s;
+  j["interrupted"] = interrupted;
+  if (!stop_reason.empty()) j["stop_reason"] = stop_reason;
+  if (particles > 0) {
+    j["perforated"] = perforated;
+    j["hole_diameter_m"] = hole_diameter_m ? nlohmann::json(*hole_diameter_m) : nlohmann::json();
+    if (maiden_hole_diameter_m) j["maiden_hole_diameter_m"] = *maiden_hole_diameter_m;
+    j["failed_fraction"] = failed_fraction;
+  }
+  auto gs = nlohmann::json::array();
+  for (const auto& g : gauges) {
+    nlohmann::json o;
+    o["id"] = g.id;
+    o["kind"] = g.kind;
+    o["x_m"] = g.x_m;
+    o["y_m"] = g.y_m;
+    o["z_m"] = g.z_m;
+    o["covered"] = g.covered;
+    o["source"] = g.source;
+    o["peak_pressure_pa"] = g.peak_pressure_pa;
+    o["peak_compression"] = g.peak_compression;
+    o["arrival_s"] = g.arrival_s ? nlohmann::json(*g.arrival_s) : nlohmann::json();
+    if (g.kind == "sensor") o["peak_strain"] = g.peak_strain;
+    gs.push_back(o);
+  }
+  j["gauges"] = gs;
+  return j;
+}
+
+}  // namespace hvi::sim

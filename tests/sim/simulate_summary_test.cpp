@@ -1,0 +1,41 @@
+// SimulateOptions::write_summary: `hvi run` extends the summary and writes
+// summary.json once itself; simulate() then writes every other file but not it.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "sim/scene.hpp"
+#include "sim/simulate.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace hvi::sim;
+
+void run_into(const fs::path& dir, bool write_summary) {
+  const Scene scene = load_scene(fs::path(HVI_DATA_DIR) / "scenes" / "flyer-plate.toml",
+                                 {"time.end_s=2e-7", "time.snapshot_interval_s=0"});
+  SimulateOptions o;
+  o.out_dir = dir;
+  o.progress = false;
+  o.threads = 1;
+  o.write_summary = write_summary;
+  (void)simulate(scene, o);
+}
+
+TEST(SimulateSummary, WrittenOnlyWhenAskedFor) {
+  const fs::path base =
+      fs::temp_directory_path() /
+      ("hvi_simulate_summary_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  fs::remove_all(base);
+  run_into(base / "own", true);
+  EXPECT_TRUE(fs::exists(base / "own" / "summary.json"));
+  run_into(base / "caller", false);
+  EXPECT_FALSE(fs::exists(base / "caller" / "summary.json"));
+  EXPECT_TRUE(fs::exists(base / "caller" / "gauges.h5"));
+  EXPECT_TRUE(fs::exists(base / "caller" / "traces.csv"));
+  fs::remove_all(base);
+}
+
+}  // namespace
