@@ -6,8 +6,11 @@ set(hvi_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-rec
                    -fno-omit-frame-pointer)
 file(GLOB hvi_fuzz_core CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cpp)
 file(GLOB hvi_fuzz_vallen CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/vallen/*.cpp)
+# The scene deck's layer (sim/CMakeLists.txt: sim_scene).
+file(GLOB hvi_fuzz_scene CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/sim/scene*.cpp
+     ${PROJECT_SOURCE_DIR}/sim/effects.cpp)
 add_library(hvi_fuzz_readers STATIC ${hvi_fuzz_core} ${hvi_fuzz_vallen} ${HVI_VERSION_CPP}
-                                    ${PROJECT_SOURCE_DIR}/sim/scene.cpp
+                                    ${hvi_fuzz_scene}
                                     ${PROJECT_SOURCE_DIR}/dsp/records.cpp)
 target_compile_features(hvi_fuzz_readers PUBLIC cxx_std_20)
 target_compile_options(hvi_fuzz_readers PUBLIC ${hvi_fuzz_flags})

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/cpu_clock.hpp"
+#include "core/cpu_clock.hpp"
 #include "sim/effects.hpp"
 
 namespace hvi::sim {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <set>
 
-#include "sim/sph/limits.hpp"
+#include "sim/scene_limits.hpp"
 
 namespace hvi::sim::deck {
 

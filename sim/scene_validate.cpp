@@ -6,7 +6,7 @@
 
 #include <fmt/core.h>
 
-#include "sim/sph/limits.hpp"
+#include "sim/scene_limits.hpp"
 
 namespace hvi::sim {
 

@@ -16,7 +16,7 @@
 #include "core/error.hpp"
 #include "core/io.hpp"
 #include "core/progress.hpp"
-#include "sim/cpu_clock.hpp"
+#include "core/cpu_clock.hpp"
 #include "sim/gauge_sampler.hpp"
 #include "sim/hole.hpp"
 #include "sim/hugoniot.hpp"

@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
-#include "sim/sph/limits.hpp"
+#include "sim/scene_limits.hpp"
 
 namespace hvi::sim::sph {
 

@@ -24,7 +24,7 @@
 #include "sim/sph/fields.hpp"
 #include "sim/sph/ghosts.hpp"
 #include "sim/sph/lattice.hpp"
-#include "sim/sph/limits.hpp"
+#include "sim/scene_limits.hpp"
 #include "sim/sph/pair_pass.hpp"
 #include "sim/sph/sampling.hpp"
 

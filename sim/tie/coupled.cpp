@@ -9,7 +9,7 @@
 #include <fmt/core.h>
 
 #include "core/error.hpp"
-#include "sim/cpu_clock.hpp"
+#include "core/cpu_clock.hpp"
 #include "sim/fe/grid_locate.hpp"
 
 namespace hvi::sim::tie {

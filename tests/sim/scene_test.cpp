@@ -9,7 +9,7 @@
 
 #include "core/error.hpp"
 #include "sim/scene.hpp"
-#include "sim/sph/limits.hpp"
+#include "sim/scene_limits.hpp"
 
 namespace {
 
@@ -273,7 +273,7 @@ TEST(Scene, NoStrengthMeansNoThermalSoftening) {
 
 namespace {
 
-// Issue 12: the SPH and force-pulse ranges are stated once (sim/sph/limits.hpp,
+// Issue 12: the SPH and force-pulse ranges are stated once (sim/scene_limits.hpp,
 // ForcePulseSpec::rise_ok); a value between the old bounds of the loader and the
 // solver is refused by the loader with a one-line message naming the key.
 

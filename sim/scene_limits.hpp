@@ -1,8 +1,9 @@
 #pragma once
-// What the SPH near field accepts of a scene, stated once (issue 12): the scene
-// loader (sim/scene.cpp) refuses a deck outside these ranges with a message
-// naming the key, and the solver (solver.cpp) refuses a Scene built in code
-// the same way. Both read the bound and its text from here.
+// What the SPH near field accepts of a scene, stated once (issue 12): the scene's
+// validation (sim/scene_validate.cpp) refuses a deck, or a Scene built in code,
+// outside these ranges with a message naming the key, and the SPH solver
+// (sim/sph/) reads the same bounds. It lives with the scene, the layer below the
+// solvers (docs/sim-architecture.md).
 #include <string>
 
 namespace hvi::sim::sph {

@@ -6,7 +6,7 @@
 // CLOCK_PROCESS_CPUTIME_ID, not the calling thread's or the wall clock.
 #include <time.h>
 
-namespace hvi::sim {
+namespace hvi {
 
 // Process CPU time (all threads), s.
 inline double cpu_now() {
@@ -28,4 +28,4 @@ class CpuScope {
   double t0_;
 };
 
-}  // namespace hvi::sim
+}  // namespace hvi
