@@ -78,6 +78,9 @@ if(NOT HVI_SANITIZE)
                    ${CMAKE_CURRENT_BINARY_DIR}/install_check)
   set_tests_properties(Install.FindPackageConsumer PROPERTIES LABELS install TIMEOUT 600)
 endif()
+add_test(NAME Install.LayersSeeOnlyTheLayersBelow
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_layers.sh ${HVI_INCLUDE_STAGE})
+set_tests_properties(Install.LayersSeeOnlyTheLayersBelow PROPERTIES LABELS install TIMEOUT 120)
 
 # The Python module's tests (tests/python, pytest): one ctest entry, label "python",
 # with the package from this build tree and the command beside it (the tests
