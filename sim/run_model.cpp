@@ -95,13 +95,9 @@ std::vector<std::string> RunModel::effects() const {
   if (sph) reports.push_back(sph->effects());
   if (fe) {
     std::vector<std::string> far = fe->effects();
-    // fe::Solver::effects() names neither its material model nor the mirror
-    // planes it is built with (the scene's, as sim/fe/solver.hpp states);
-    // the driver says them for it. A far field alone is the linear-elastic
-    // plate; beside SPH the near field's model is the one reported.
+    // A far field alone is the linear-elastic plate; beside SPH the near
+    // field's material model is the one the summary names.
     if (!sph) far.emplace_back("linear_elastic");
-    if (scene.physics.symmetry_y) far.emplace_back("symmetry_y");
-    if (scene.physics.symmetry_z) far.emplace_back("symmetry_z");
     reports.push_back(std::move(far));
   }
   if (tie) reports.push_back({"sph_fe_tie"});

@@ -77,6 +77,9 @@ std::vector<std::string> Solver::effects() const {
   std::vector<std::string> out{"fe"};
   if (impl_->pulse) out.push_back("force_pulse");
   if (impl_->absorbing) out.push_back("absorbing_edges");
+  // The mirror planes the plate is built with (a strip's are symmetry planes too).
+  if (impl_->mirrors.y) out.push_back("symmetry_y");
+  if (impl_->mirrors.z) out.push_back("symmetry_z");
   return out;
 }
 

@@ -85,6 +85,8 @@ class Solver {
   Energy energy() const;
   // |kinetic + strain + dissipated - work - initial| / max(work, initial, kinetic + strain).
   double energy_error() const;
+  // What runs, in summary.json's words: "fe", "force_pulse", "absorbing_edges",
+  // "symmetry_y", "symmetry_z" (the mirror planes the plate is built with).
   std::vector<std::string> effects() const;
 
   const Grid& grid() const;
