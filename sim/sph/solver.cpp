@@ -18,13 +18,13 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "sim/scene_limits.hpp"
 #include "sim/sph/cell_list.hpp"
 #include "sim/sph/constitutive.hpp"
 #include "sim/sph/diagnosis.hpp"
 #include "sim/sph/fields.hpp"
 #include "sim/sph/ghosts.hpp"
 #include "sim/sph/lattice.hpp"
-#include "sim/scene_limits.hpp"
 #include "sim/sph/pair_pass.hpp"
 #include "sim/sph/sampling.hpp"
 
@@ -80,15 +80,19 @@ PairTerms pair_terms(const Scene& sc, int threads) {
 class Solver::Impl {
  public:
   Impl(const Scene& sc, const SolverOptions& options)
+      : Impl(sc, options, initial_state(sc, options)) {}
+  Impl(const Scene& sc, const SolverOptions& options, InitialState init)
       : scene(sc),
-        init(initial_state(sc, options)),
         P(std::move(init.particles)),
+        mirrors(init.mirrors),
+        front_x(init.front_x),
+        back_x(init.back_x),
         threads(thread_count(options, P.size())),
+        terms(pair_terms(sc, threads)),
+        h(terms.h),
+        cfl(sc.time.cfl),
         constitutive(sc, options.failure_response, threads, P),
-        pairs(pair_terms(sc, threads)) {
-    dx = sc.resolution.sph_spacing_m;
-    h = sc.resolution.smoothing_ratio * dx;
-    cfl = sc.time.cfl;
+        pairs(terms) {
     driven.list = std::move(init.driven);
     driven.flag.assign(P.size(), 0);
     for (std::size_t i : driven.list) driven.flag[i] = 1;
@@ -98,12 +102,14 @@ class Solver::Impl {
   }
 
   Scene scene;
-  InitialState init;  // mirrors and faces (its particles and driven list moved out)
   Particles P;
+  Mirrors mirrors;
+  double front_x = 0.0, back_x = 0.0;
   int threads = 1;
+  PairTerms terms;  // spacing dx, smoothing length h and the pair terms the scene names
+  double h = 0.0, cfl = 0.3;
   Constitutive constitutive;
   PairPass pairs;
-  double dx = 0.0, h = 0.0, cfl = 0.3;
   Rates rates;
   PredictedState predicted;
   Ghosts ghosts;
@@ -118,7 +124,7 @@ class Solver::Impl {
   void evaluate(double half) {
     constitutive.predict(P, rates, driven, half, predicted);
     ghosts.clear();
-    init.mirrors.add_ghosts(P, 2.0 * h, ghosts);
+    mirrors.add_ghosts(P, 2.0 * h, ghosts);
     if (const auto escaped = cells.build(P, ghosts, h))
       detail::fail_particle(P, nsteps + 1, escaped->particle, "position (escaped the domain)",
                             escaped->distance);
@@ -147,7 +153,6 @@ class Solver::Impl {
 
   void drift(double dt) {
     const std::size_t n = P.size();
-    const Mirrors& mirrors = init.mirrors;
     const bool planes = mirrors.any();
 #pragma omp parallel for num_threads(threads) schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
@@ -181,16 +186,16 @@ const Particles& Solver::particles() const {
   return impl_->P;
 }
 double Solver::spacing() const {
-  return impl_->dx;
+  return impl_->terms.spacing;
 }
 double Solver::smoothing_length() const {
   return impl_->h;
 }
 double Solver::front_face_x() const {
-  return impl_->init.front_x;
+  return impl_->front_x;
 }
 double Solver::back_face_x() const {
-  return impl_->init.back_x;
+  return impl_->back_x;
 }
 
 void Solver::advance(double dt) {
@@ -243,7 +248,7 @@ std::vector<std::string> Solver::effects() const {
     e.push_back("elastic_plastic");
   }
   if (sc.physics.failure == FailureKind::principal_stress) e.push_back("principal_stress_failure");
-  const PairTerms terms = pair_terms(sc, 1);
+  const PairTerms& terms = impl_->terms;
   if (terms.viscosity.active()) e.push_back("artificial_viscosity");
   if (terms.artificial_stress) e.push_back("artificial_stress");
   if (terms.xsph) e.push_back("xsph");
