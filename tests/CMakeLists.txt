@@ -47,6 +47,7 @@ hvi_add_tests(dsp hvi::dsp)
 hvi_add_tests(locate hvi::locate hvi::core_plot)
 hvi_add_tests(sim hvi::sim hvi::core_h5)
 hvi_add_tests(vallen hvi::vallen hvi::dsp hvi::locate)
+hvi_add_tests(study hvi::study hvi::core_plot)
 if(HVI_APPS)
   hvi_add_tests(e2e hvi::dsp hvi::locate hvi::sim hvi::vallen hvi::core_plot hvi::core_h5)
 

@@ -19,5 +19,6 @@ Runner add_run(CLI::App& app);
 Runner add_convert(CLI::App& app);
 Runner add_events(CLI::App& app);
 Runner add_materials(CLI::App& app);
+Runner add_study(CLI::App& app);
 
 }  // namespace hvi::app

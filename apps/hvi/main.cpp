@@ -75,6 +75,7 @@ int main(int argc, char** argv) {
   add(hvi::app::add_convert);
   add(hvi::app::add_events);
   add(hvi::app::add_materials);
+  add(hvi::app::add_study);
   // User materials, beside the built-in ones: `hvi --materials DIR ...` or
   // `hvi <command> ... --materials DIR` (fallthrough), repeatable.
   std::vector<std::string> material_dirs;

@@ -1,0 +1,146 @@
+// hvi study end to end: a two-variant grid of the default scene shortened to 1 us, its table,
+// figure and fit; a second run that reuses it; --plan on it; a bad --vary; ^C mid-variant.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "tests/e2e/cli_support.hpp"
+
+extern char** environ;
+
+namespace hvi::test {
+namespace {
+
+// stdout of a command (stderr to the test log), and its exit code.
+std::pair<int, std::string> capture(const std::string& args) {
+  const std::string cmd = std::string(HVI_EXE) + " " + args;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = ::pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+class StudyCli : public Cli {};
+
+TEST_F(StudyCli, RunsTheGridWritesTableFigureAndFitAndResumes) {
+  const fs::path out = dir_ / "s";
+  const std::string args = "study " + data("scenes/default.toml") +
+                           " --set time.end_s=1e-6 --simulate-only --metric energy_error"
+                           " --vary resolution.sph_spacing_m=0.8e-3,0.4e-3"
+                           " --vary resolution.fe_size_m=2e-3 --jobs 2 --quiet --out " +
+                           out.string();
+  const auto [code, stdout_text] = capture(args);
+  ASSERT_EQ(code, 0) << stdout_text;
+  EXPECT_NE(stdout_text.find("2 variants: 2 run, 0 reused, 0 failed"), std::string::npos)
+      << stdout_text;
+  const std::string csv = read_text(out / "study.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "variant,resolution.sph_spacing_m,resolution.fe_size_m,error_m,hole_diameter_m,"
+            "energy_error,cpu_s,wall_s,particles,elements,steps,status");
+  EXPECT_NE(csv.find("\nv000,0.8e-3,2e-3,,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nv001,0.4e-3,2e-3,,"), std::string::npos) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3) << csv;
+  EXPECT_NE(csv.find(",done\nv001"), std::string::npos) << csv;
+  const auto study = nlohmann::json::parse(read_text(out / "study.json"));
+  EXPECT_EQ(study["metric"], "energy_error");
+  EXPECT_EQ(study["resolution_key"], "resolution.sph_spacing_m");
+  ASSERT_EQ(study["groups"].size(), 1u);
+  // The energy error falls with the spacing: a positive fitted order.
+  EXPECT_GT(study["groups"][0]["order"].get<double>(), 0.5) << study.dump();
+  EXPECT_FALSE(cv::imread((out / "study.png").string()).empty());
+
+  // Again: both variants are read back, not run.
+  const auto stamp = fs::last_write_time(out / "runs" / "v001" / "summary.json");
+  const auto [code2, again] = capture(args);
+  EXPECT_EQ(code2, 0);
+  EXPECT_NE(again.find("2 variants: 0 run, 2 reused"), std::string::npos) << again;
+  EXPECT_EQ(fs::last_write_time(out / "runs" / "v001" / "summary.json"), stamp);
+  EXPECT_EQ(read_text(out / "study.csv"), csv);
+
+  // A plan from it.
+  const auto [code3, plan] = capture("study --plan " + data("scenes/default.toml") +
+                                     " --set time.end_s=1e-6 --metric energy_error --budget 1min"
+                                     " --out " +
+                                     out.string());
+  EXPECT_EQ(code3, 0) << plan;
+  EXPECT_NE(plan.find("cost model from 2 runs"), std::string::npos) << plan;
+  const auto pj = nlohmann::json::parse(read_text(out / "plan.json"));
+  EXPECT_GE(pj["candidates"].size(), 5u);
+  EXPECT_TRUE(pj.contains("chosen")) << pj.dump();
+}
+
+TEST_F(StudyCli, RefusesABadGridBeforeRunningAnything) {
+  const fs::path out = dir_ / "bad";
+  expect_bad_input("study " + data("scenes/default.toml") +
+                       " --vary resolution.sph_spacing_m=0.4e-3,-1 --out " + out.string(),
+                   "--vary (variant v001: resolution.sph_spacing_m=-1)");
+  EXPECT_FALSE(fs::exists(out));
+  expect_bad_input("study " + data("scenes/default.toml") + " --vary nokey --out " + out.string(),
+                   "--vary: 'nokey': expected KEY=V1,V2,...");
+  expect_bad_input("study " + data("scenes/default.toml") + " --out " + out.string(),
+                   "a study needs at least one --vary");
+  expect_bad_input(
+      "study --plan " + data("scenes/default.toml") + " --budget 3fortnights --out " + out.string(),
+      "--budget");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(StudyCli, InterruptStopsTheRunningVariantAndKeepsTheTable) {
+  const fs::path out = dir_ / "int";
+  std::vector<std::string> args{HVI_EXE,
+                                "study",
+                                data("scenes/default.toml"),
+                                "--set",
+                                "time.end_s=20e-6",
+                                "--simulate-only",
+                                "--metric",
+                                "energy_error",
+                                "--vary",
+                                "resolution.sph_spacing_m=0.3e-3",
+                                "--quiet",
+                                "--threads",
+                                "1",
+                                "--out",
+                                out.string()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  ASSERT_EQ(::posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0);
+  // Wait until the variant runs (its log exists), then ^C the study.
+  for (int k = 0; k < 200 && !fs::exists(out / "runs" / "v000" / "log.txt"); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const std::string csv = read_text(out / "study.csv");
+  EXPECT_NE(csv.find("\nv000,0.3e-3,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",interrupted\n"), std::string::npos) << csv;
+  // The child wrote its partial results and says so; the variant is not taken as done.
+  const auto summary = nlohmann::json::parse(read_text(out / "runs" / "v000" / "summary.json"));
+  EXPECT_TRUE(summary["interrupted"].get<bool>());
+  const auto marker = nlohmann::json::parse(read_text(out / "runs" / "v000" / "variant.json"));
+  EXPECT_EQ(marker["status"], "interrupted");
+}
+
+}  // namespace
+}  // namespace hvi::test
