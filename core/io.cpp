@@ -209,44 +209,6 @@ double read_number_attribute(const H5::H5Object& obj, const std::string& name,
   return v;
 }
 
-// Refuse to allocate what no sensible trace file holds (8 bytes a sample).
-constexpr hsize_t kMaxSamples = hsize_t{1} << 28;
-
-std::vector<double> read_vector(H5::H5File& h5, const std::string& name, const std::string& file,
-                                hsize_t columns = 1) {
-  H5::DataSet ds = h5.openDataSet(name);
-  H5::DataSpace space = ds.getSpace();
-  const int rank = space.getSimpleExtentNdims();
-  if (rank < 1 || rank > 2 || (rank == 2) != (columns > 1))
-    throw InputError(file,
-                     name + ": expected a " + std::string(columns > 1 ? "2" : "1") + "-D dataset");
-  hsize_t dims[2] = {0, 1};
-  space.getSimpleExtentDims(dims);
-  if (rank == 2 && dims[1] != columns)
-    throw InputError(file, name + ": expected " + std::to_string(columns) + " columns");
-  if (ds.getTypeClass() != H5T_FLOAT && ds.getTypeClass() != H5T_INTEGER)
-    throw InputError(file, name + ": expected numbers");
-  // HDF5 sizes its conversion buffer by the stored element: a corrupt size
-  // would have it allocate gigabytes for one number.
-  const std::size_t element = ds.getDataType().getSize();
-  if (element == 0 || element > 16)
-    throw InputError(
-        file, name + ": numbers of " + std::to_string(element) + " bytes (expected 1 to 16)");
-  const hsize_t n = dims[0] * (rank == 2 ? dims[1] : 1);
-  if (n > kMaxSamples)
-    throw InputError(file, name + ": declares " + std::to_string(n) +
-                               " values, more than the reader's budget of " +
-                               std::to_string(kMaxSamples));
-  // A dataset cannot hold more than its storage (with room for compression).
-  const hsize_t stored = ds.getStorageSize();
-  if (n > 0 && stored < n * 8 / 1000)
-    throw InputError(file, name + ": declares " + std::to_string(n) + " values but stores " +
-                               std::to_string(stored) + " bytes");
-  std::vector<double> v(n);
-  if (n) ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
-  return v;
-}
-
 // Variable-length strings live in global heap collections, and HDF5 1.10 trusts
 // them: it loops for ever on a corrupt object list (an object of size 0 before
 // the end), dereferences an object index the collection does not hold, and
@@ -364,7 +326,7 @@ std::vector<std::string> read_ids(H5::H5File& h5, const std::string& file) {
 // The simulator's gauges.h5 (sim/output/gauges_h5.hpp): /sensors/<id>/{top,bottom}/eps_path.
 TraceSet read_gauges_layout(H5::H5File& h5, const std::string& file) {
   TraceSet set;
-  const std::vector<double> time = read_vector(h5, "/time_s", file);
+  const std::vector<double> time = read_numbers(h5, "/time_s", file);
   H5::Group sensors = h5.openGroup("/sensors");
   const hsize_t count = sensors.getNumObjs();
   if (count > 100000) throw InputError(file, "/sensors: too many gauges");
@@ -373,7 +335,7 @@ TraceSet read_gauges_layout(H5::H5File& h5, const std::string& file) {
     for (const char* face : {"top", "bottom"}) {
       const std::string name = "/sensors/" + id + "/" + face + "/eps_path";
       if (!h5.nameExists("/sensors/" + id + "/" + face) || !h5.nameExists(name)) continue;
-      Trace t{id + "." + face, read_vector(h5, name, file), std::nullopt};
+      Trace t{id + "." + face, read_numbers(h5, name, file), std::nullopt};
       if (t.samples.size() != time.size())
         throw InputError(
             file, name + ": expected " + std::to_string(time.size()) + " samples like /time_s");
@@ -410,7 +372,7 @@ TraceSet read_traces_h5_in_process(const fs::path& path) {
         throw InputError(file,
                          "not an hvi traces file (needs /time_s and /ids, or a "
                          "simulator gauges file with /sensors)");
-      const std::vector<double> time = read_vector(h5, "/time_s", file);
+      const std::vector<double> time = read_numbers(h5, "/time_s", file);
       const std::vector<std::string> ids = read_ids(h5, file);
       if (ids.empty()) throw InputError(file, "no traces in /ids");
       for (const auto& id : ids) {
@@ -418,7 +380,7 @@ TraceSet read_traces_h5_in_process(const fs::path& path) {
         const std::string name = "/traces/" + id;
         if (id.find('/') != std::string::npos || !h5.nameExists(name))
           throw InputError(file, "/ids names '" + id + "' but there is no " + name);
-        Trace t{id, read_vector(h5, name, file), std::nullopt};
+        Trace t{id, read_numbers(h5, name, file), std::nullopt};
         if (t.samples.size() != time.size())
           throw InputError(
               file, name + ": expected " + std::to_string(time.size()) + " samples like /time_s");

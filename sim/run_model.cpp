@@ -104,4 +104,16 @@ std::vector<std::string> RunModel::effects() const {
   return merge_effects(reports);
 }
 
+void RunModel::save_state(io::Archive& a) const {
+  if (sph) sph->save_state(a);
+  if (fe) fe->save_state(a);
+  if (tie) tie->save_state(a);
+}
+
+void RunModel::load_state(const io::Archive& a) {
+  if (sph) sph->load_state(a);
+  if (fe) fe->load_state(a);
+  if (tie) tie->load_state(a);
+}
+
 }  // namespace hvi::sim

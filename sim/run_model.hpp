@@ -41,6 +41,9 @@ struct RunModel {
   // Energy bookkeeping for the drift check: the conserved total and its scale.
   double total_energy() const;
   double energy_scale() const;
+  // Checkpoint of every solver built (and the tie).
+  void save_state(io::Archive& archive) const;
+  void load_state(const io::Archive& archive);
   // summary.json's "effects": the solvers' own reports, merged.
   std::vector<std::string> effects() const;
 };

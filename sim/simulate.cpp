@@ -12,11 +12,14 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "core/archive.hpp"
 #include "core/atomic_file.hpp"
 #include "core/cpu_clock.hpp"
 #include "core/error.hpp"
+#include "core/h5.hpp"
 #include "core/io.hpp"
 #include "core/progress.hpp"
+#include "sim/checkpoint.hpp"
 #include "sim/gauge_sampler.hpp"
 #include "sim/hole.hpp"
 #include "sim/hugoniot.hpp"
@@ -132,8 +135,8 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   std::size_t taken = 0;
 
   const double control0 = cpu_now();
-  const double e0 = model.total_energy();
-  const double e_scale0 = model.energy_scale();
+  double e0 = model.total_energy();
+  double e_scale0 = model.energy_scale();
   timing.step_control = cpu_now() - control0;
   double max_drift = 0.0;
   auto drift = [&] {
@@ -148,23 +151,106 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
     CpuScope c(timing.gauges);
     gauges.sample(model, row_out);
   };
-  sample(cur.data());
   double cur_t = t;
-  // First sample at t = 0.
-  while (taken < n_samples && static_cast<double>(taken) * gauge_dt <= t + 1e-15) {
-    rows.insert(rows.end(), cur.begin(), cur.end());
-    out.time_s.push_back(static_cast<double>(taken) * gauge_dt);
-    ++taken;
+  std::size_t steps = 0;
+  // CPU and wall time of the run before the checkpoint it was restarted from.
+  double prior_cpu = 0.0, prior_wall = 0.0;
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  auto save_checkpoint = [&] {
+    CpuScope c(timing.output);
+    io::Archive a;
+    stamp(a, scene);
+    model.save_state(a);
+    a.put("run/steps", static_cast<double>(steps));
+    a.put("run/taken", static_cast<double>(taken));
+    a.put("run/rows", rows);
+    a.put("run/time_s", out.time_s);
+    a.put("run/cur", cur);
+    a.put("run/prev", prev);
+    a.put("run/cur_t", cur_t);
+    a.put("run/max_drift", max_drift);
+    a.put("run/e0", e0);
+    a.put("run/e_scale0", e_scale0);
+    a.put("run/next_snapshot", next_snapshot);
+    if (snapshots) a.put("run/particle_snapshots", snapshots->times());
+    if (plate_snapshots) a.put("run/plate_snapshots", plate_snapshots->times());
+    a.put("run/cpu_s", prior_cpu + cpu_now() - cpu0);
+    a.put("run/wall_s",
+          prior_wall +
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
+    io::write_archive_h5(options.out_dir / kCheckpointFile, a);
+    out.checkpoint = kCheckpointFile;
+    last_checkpoint = std::chrono::steady_clock::now();
+  };
+  if (!options.restart.empty()) {
+    const io::Archive a = io::read_archive_h5(options.restart);
+    check_scene(a, scene);
+    model.load_state(a);
+    t = model.time();
+    steps = a.count("run/steps");
+    taken = a.count("run/taken");
+    if (taken > n_samples)
+      throw InputError(a.where, fmt::format("holds {} gauge samples; time.end_s = {:g} s has room "
+                                            "for {} only",
+                                            taken, end, n_samples));
+    rows = a.get("run/rows", taken * w);
+    rows.reserve(n_samples * w);
+    out.time_s = a.get("run/time_s", taken);
+    cur = a.get("run/cur", w);
+    prev = a.get("run/prev", w);
+    cur_t = a.scalar("run/cur_t");
+    max_drift = a.scalar("run/max_drift");
+    e0 = a.scalar("run/e0");
+    e_scale0 = a.scalar("run/e_scale0");
+    next_snapshot = a.scalar("run/next_snapshot");
+    prior_cpu = a.scalar("run/cpu_s");
+    prior_wall = a.scalar("run/wall_s");
+    // The snapshots before the checkpoint are this run's outputs too: they must be in out_dir,
+    // and are touched so that the output directory's list keeps them (core/output_dir.hpp).
+    auto adopt = [&](const std::filesystem::path& rel) {
+      const auto path = options.out_dir / rel;
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(path, ec))
+        throw InputError(a.where, fmt::format("{} of the run before the checkpoint is not in {} "
+                                              "(restart into the directory it was written in)",
+                                              rel.string(), options.out_dir.string()));
+      std::filesystem::last_write_time(path, std::filesystem::file_time_type::clock::now(), ec);
+    };
+    if (snapshots && a.values.count("run/particle_snapshots")) {
+      const auto times = a.values.at("run/particle_snapshots");
+      snapshots->restore(times, model.sph->size());
+      for (std::size_t k = 0; k < times.size(); ++k)
+        adopt(fmt::format("snapshots/particles_{:05d}.h5", k));
+      if (!times.empty()) adopt("particles.xdmf");
+    }
+    if (plate_snapshots && a.values.count("run/plate_snapshots")) {
+      const auto times = a.values.at("run/plate_snapshots");
+      plate_snapshots->restore(*model.fe, times);
+      for (std::size_t k = 0; k < times.size(); ++k)
+        adopt(fmt::format("snapshots/plate_{:05d}.h5", k));
+      if (!times.empty()) adopt("plate.xdmf"), adopt("snapshots/plate_mesh.h5");
+    }
+    out.restarted_from = options.restart.string();
+  } else {
+    sample(cur.data());
+    // First sample at t = 0.
+    while (taken < n_samples && static_cast<double>(taken) * gauge_dt <= t + 1e-15) {
+      rows.insert(rows.end(), cur.begin(), cur.end());
+      out.time_s.push_back(static_cast<double>(taken) * gauge_dt);
+      ++taken;
+    }
+    if (snapshotting) write_snapshots(t);
   }
-  if (snapshotting) write_snapshots(t);
 
   const auto loop0 = std::chrono::steady_clock::now();
-  std::size_t steps = 0;
+  const std::size_t steps0 = steps;
   std::optional<std::string> failure;
   while (t < end * (1.0 - 1e-12)) {
-    if (options.stop && options.stop->load()) {
+    if ((options.stop && options.stop->load()) ||
+        (options.stop_after_steps > 0 && steps >= options.stop_after_steps)) {
       out.interrupted = true;
       out.stop_reason = "interrupted";
+      if (!options.out_dir.empty()) save_checkpoint();
       break;
     }
     double dt = 0.0;
@@ -205,6 +291,10 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
     }
     t = t_new;
     if (snapshotting && t >= next_snapshot - 1e-15) write_snapshots(t);
+    if (options.checkpoint_interval_s > 0.0 && !options.out_dir.empty() &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >=
+            options.checkpoint_interval_s)
+      save_checkpoint();
     progress.update(t / end,
                     fmt::format("step {}  t {:.3g} us  dt {:.3g} ns", steps, t * 1e6, dt * 1e9));
   }
@@ -216,8 +306,8 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   out.end_time_s = t;
   out.energy_error = std::max(max_drift, drift());
   if (loop_s > 0.0) {
-    out.particle_steps_per_s = static_cast<double>(out.particles * steps) / loop_s;
-    out.element_steps_per_s = static_cast<double>(out.elements * steps) / loop_s;
+    out.particle_steps_per_s = static_cast<double>(out.particles * (steps - steps0)) / loop_s;
+    out.element_steps_per_s = static_cast<double>(out.elements * (steps - steps0)) / loop_s;
   }
   if (failure) out.stop_reason = *failure;
   {
@@ -262,9 +352,10 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
     CpuScope c(timing.output);
     write_outputs(scene, out, options.out_dir);
   }
-  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  out.wall_s =
+      prior_wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   timing.total = cpu_now() - cpu0;
-  out.cpu_s = timing.total;
+  out.cpu_s = prior_cpu + timing.total;
   // A caller that extends the summary writes it once itself, unless the run
   // failed: the summary then never reaches the caller (SimulateOptions).
   if (!options.out_dir.empty() && (options.write_summary || failure))

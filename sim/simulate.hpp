@@ -57,6 +57,16 @@ struct SimulateOptions {
   // Polled once per step; when it becomes true the run stops, writes what it has
   // and reports interrupted. See InterruptGuard for SIGINT.
   const std::atomic<bool>* stop = nullptr;
+  // Checkpoints (out_dir/checkpoint.h5, written atomically at a step's end, sim/checkpoint.hpp):
+  // every checkpoint_interval_s of wall time when > 0, and always when `stop` ends the run.
+  double checkpoint_interval_s = 0.0;
+  // > 0: stop as `stop` would after this many steps in all (counting those before a restart):
+  // a deterministic interruption, for tests and step-budgeted batch jobs.
+  std::size_t stop_after_steps = 0;
+  // Continue the run a checkpoint holds (the same scene; time.end_s may be later). The outputs
+  // are those of the uninterrupted run, bit for bit, but for the timing figures; the snapshot
+  // files written before the checkpoint must be in out_dir.
+  std::filesystem::path restart;
 };
 
 // Runs the scene. A NumericalError from a solver ends the run: what was sampled

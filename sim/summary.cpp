@@ -42,6 +42,8 @@ nlohmann::json SimulationSummary::to_json() const {
   j["element_steps_per_s"] = element_steps_per_s;
   j["interrupted"] = interrupted;
   if (!stop_reason.empty()) j["stop_reason"] = stop_reason;
+  if (!checkpoint.empty()) j["checkpoint"] = checkpoint;
+  if (!restarted_from.empty()) j["restarted_from"] = restarted_from;
   if (particles > 0) {
     j["perforated"] = perforated;
     j["hole_diameter_m"] = opt(hole_diameter_m);

@@ -79,6 +79,10 @@ struct SimulationSummary {
   double element_steps_per_s = 0.0;
   bool interrupted = false;
   std::string stop_reason;  // empty, "interrupted", or the NumericalError text
+  // The checkpoint this run wrote last (relative to the output directory) and the one it was
+  // restarted from; empty when none.
+  std::string checkpoint;
+  std::string restarted_from;
   // Impacts with an SPH near field: the plate's hole, from the final particles.
   bool perforated = false;
   std::optional<double> hole_diameter_m;

@@ -38,6 +38,9 @@ Vary parse_vary(const std::string& text) {
     value.erase(value.find_last_not_of(" \t") + 1);
     if (value.empty())
       throw InputError("--vary", fmt::format("'{}': an empty value for {}", text, v.key));
+    if (value.find_first_of("\"\r\n") != std::string::npos)
+      throw InputError("--vary",
+                       fmt::format("'{}': a value may not hold quotes or line breaks", text));
     if (std::find(v.values.begin(), v.values.end(), value) != v.values.end())
       throw InputError("--vary", fmt::format("'{}': {} is given twice", text, value));
     v.values.push_back(value);

@@ -120,7 +120,7 @@ void write_marker(const fs::path& dir, const Row& row) {
 
 }  // namespace
 
-std::optional<Row> read_variant(const fs::path& dir) {
+std::optional<Row> read_variant(const fs::path& dir) try {
   const auto marker = read_json(dir / "variant.json");
   if (!marker || !marker->is_object() || marker->value("status", "") != "done") return std::nullopt;
   const auto summary = read_json(dir / "summary.json");
@@ -135,6 +135,8 @@ std::optional<Row> read_variant(const fs::path& dir) {
   row.wall_s = marker->value("wall_s", 0.0);
   row.status = "done";
   return row;
+} catch (const nlohmann::json::exception&) {
+  return std::nullopt;  // a marker or summary of the wrong shape: run the variant again
 }
 
 std::string metric_key(const std::string& metric) {

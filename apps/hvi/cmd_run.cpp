@@ -38,6 +38,8 @@ struct RunArgs {
   bool quiet = false;
   bool no_scalograms = false;
   bool force = false;
+  double checkpoint_interval_s = 0.0;
+  std::string restart;
 };
 
 // The simulation's summary.json, written once: with what the pipeline adds
@@ -93,6 +95,8 @@ int run_pipeline(const RunArgs& a) {
   sim_options.progress = !a.quiet;
   sim_options.threads = a.threads;
   sim_options.stop = interrupt.flag();
+  sim_options.checkpoint_interval_s = a.checkpoint_interval_s;
+  sim_options.restart = a.restart;
   // summary.json is written once, below, with the location in it (or as the
   // simulation left it when a later stage stops the pipeline).
   sim_options.write_summary = false;
@@ -102,7 +106,10 @@ int run_pipeline(const RunArgs& a) {
   fmt::print("simulated {}: {} steps, {} particles, {} elements, {:.1f} s wall\n", scene.name,
              sim_summary.steps, sim_summary.particles, sim_summary.elements, sim_summary.wall_s);
   if (sim_summary.interrupted) {
-    fmt::print(stderr, "hvi: interrupted during the simulation; partial results in {}\n", a.out);
+    fmt::print(stderr,
+               "hvi: interrupted during the simulation; partial results in {}; continue with "
+               "--restart {}/{}\n",
+               a.out, a.out, sim_summary.checkpoint);
     summary_on_exit.write();
     out_dir.finish();
     return interrupt.exit_code();
@@ -201,6 +208,12 @@ Runner add_run(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "OpenMP threads (0: all)")
       ->capture_default_str()
       ->check(thread_count());
+  cmd->add_option("--checkpoint-interval-s", a->checkpoint_interval_s,
+                  "write OUT/checkpoint.h5 every T s of wall time (^C and SIGTERM always write it)")
+      ->check(number_in(0.0, 1e7));
+  cmd->add_option("--restart", a->restart,
+                  "continue the run a checkpoint holds (same scene and --set; into the --out it "
+                  "was written in)");
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_flag("--no-scalograms", a->no_scalograms, "spectra only in the analysis");
   cmd->add_flag("--force", a->force,

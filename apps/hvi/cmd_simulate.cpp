@@ -26,6 +26,8 @@ struct SimulateArgs {
   int threads = 0;
   bool quiet = false;
   bool force = false;
+  double checkpoint_interval_s = 0.0;
+  std::string restart;
 };
 
 }  // namespace
@@ -43,6 +45,12 @@ Runner add_simulate(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "OpenMP threads (0: all)")
       ->capture_default_str()
       ->check(thread_count());
+  cmd->add_option("--checkpoint-interval-s", args->checkpoint_interval_s,
+                  "write OUT/checkpoint.h5 every T s of wall time (^C and SIGTERM always write it)")
+      ->check(number_in(0.0, 1e7));
+  cmd->add_option("--restart", args->restart,
+                  "continue the run a checkpoint holds (same scene and --set; into the --out it "
+                  "was written in)");
   cmd->add_flag("--quiet", args->quiet, "no progress line");
   cmd->add_flag("--force", args->force,
                 "simulate a scene beyond the work bounds (" + sim::describe({}) + ")");
@@ -58,6 +66,8 @@ Runner add_simulate(CLI::App& app) {
     options.progress = !args->quiet;
     options.threads = args->threads;
     options.stop = interrupt.flag();
+    options.checkpoint_interval_s = args->checkpoint_interval_s;
+    options.restart = args->restart;
     const sim::SimulationSummary s = sim::simulate(scene, options);
     out_dir.finish();
     std::string effects;
@@ -79,8 +89,10 @@ Runner add_simulate(CLI::App& app) {
                    g.y_m, g.z_m);
     fmt::print("wrote {}/summary.json\n", args->out);
     if (s.interrupted) {
-      fmt::print(stderr, "hvi: interrupted at t = {:.4g} s; partial results written to {}\n",
-                 s.end_time_s, args->out);
+      fmt::print(stderr,
+                 "hvi: interrupted at t = {:.4g} s; partial results written to {}; continue with "
+                 "--restart {}/{}\n",
+                 s.end_time_s, args->out, args->out, s.checkpoint);
       return interrupt.exit_code();
     }
     return 0;

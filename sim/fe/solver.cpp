@@ -187,4 +187,39 @@ void Solver::clear_coupling_forces() {
   s.coupling.clear();
 }
 
+void Solver::save_state(io::Archive& a) const {
+  const Impl& s = *impl_;
+  static constexpr const char* kU[3] = {"fe/u0", "fe/u1", "fe/u2"};
+  static constexpr const char* kV[3] = {"fe/v0", "fe/v1", "fe/v2"};
+  for (int d = 0; d < 3; ++d) a.put(kU[d], s.u[d]), a.put(kV[d], s.v[d]);
+  a.put("fe/t", s.t);
+  a.put("fe/dt_last", s.dt_last);
+  a.put("fe/steps", static_cast<double>(s.nsteps));
+  a.put("fe/work", s.work);
+  a.put("fe/work_ahead", s.work_ahead);
+  a.put("fe/dissipated", s.dissipated);
+  a.put("fe/initial_energy", s.initial_energy);
+  a.put("fe/last", {s.last.kinetic_j, s.last.strain_j, s.last.external_work_j, s.last.dissipated_j,
+                    s.last.total_j});
+}
+
+void Solver::load_state(const io::Archive& a) {
+  Impl& s = *impl_;
+  static constexpr const char* kU[3] = {"fe/u0", "fe/u1", "fe/u2"};
+  static constexpr const char* kV[3] = {"fe/v0", "fe/v1", "fe/v2"};
+  for (int d = 0; d < 3; ++d) {
+    s.u[d] = a.get(kU[d], s.u[d].size());
+    s.v[d] = a.get(kV[d], s.v[d].size());
+  }
+  s.t = a.scalar("fe/t");
+  s.dt_last = a.scalar("fe/dt_last");
+  s.nsteps = a.count("fe/steps");
+  s.work = a.scalar("fe/work");
+  s.work_ahead = a.scalar("fe/work_ahead");
+  s.dissipated = a.scalar("fe/dissipated");
+  s.initial_energy = a.scalar("fe/initial_energy");
+  const auto& last = a.get("fe/last", 5);
+  s.last = {last[0], last[1], last[2], last[3], last[4]};
+}
+
 }  // namespace hvi::sim::fe

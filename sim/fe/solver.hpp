@@ -40,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "core/archive.hpp"
 #include "sim/fe/bloch.hpp"
 #include "sim/fe/element.hpp"
 #include "sim/fe/gauge.hpp"
@@ -88,6 +89,12 @@ class Solver {
   // What runs, in summary.json's words: "fe", "force_pulse", "absorbing_edges",
   // "symmetry_y", "symmetry_z" (the mirror planes the plate is built with).
   std::vector<std::string> effects() const;
+
+  // Checkpoint: node displacements and velocities, time, step count, the last step and the
+  // energy accounts, under "fe/". load_state restores them into a solver built from the same
+  // scene (InputError naming the archive for another node count).
+  void save_state(io::Archive& archive) const;
+  void load_state(const io::Archive& archive);
 
   const Grid& grid() const;
   double thickness() const;

@@ -175,4 +175,9 @@ void PlateSeries::write(const fe::Solver& fe, double time_s) {
   io::write_text(dir_ / "plate.xdmf", xdmf_temporal("plate", grids));
 }
 
+void PlateSeries::restore(const fe::Solver& fe, const std::vector<double>& times) {
+  times_ = times;
+  if (!times_.empty()) mesh_ = plate_mesh(fe.grid());
+}
+
 }  // namespace hvi::sim::output

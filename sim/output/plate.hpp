@@ -55,6 +55,10 @@ class PlateSeries {
   // Writes one snapshot (and the mesh with the first) and updates plate.xdmf.
   void write(const fe::Solver& fe, double time_s);
   std::size_t count() const { return times_.size(); }
+  // A restarted run: the snapshots (and the mesh) written before the checkpoint continue the
+  // series.
+  const std::vector<double>& times() const { return times_; }
+  void restore(const fe::Solver& fe, const std::vector<double>& times);
 
  private:
   std::filesystem::path dir_;

@@ -83,4 +83,17 @@ void SnapshotSeries::write(const sph::Particles& p, double time_s) {
   io::write_text(dir_ / "particles.xdmf", xdmf_temporal("particles", grids));
 }
 
+std::vector<double> SnapshotSeries::times() const {
+  std::vector<double> t;
+  for (const auto& e : entries_) t.push_back(e.time_s);
+  return t;
+}
+
+void SnapshotSeries::restore(const std::vector<double>& times, std::size_t particles) {
+  entries_.clear();
+  for (double t : times)
+    entries_.push_back(
+        {fmt::format("snapshots/particles_{:05d}.h5", entries_.size()), t, particles});
+}
+
 }  // namespace hvi::sim::output

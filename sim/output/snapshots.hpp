@@ -24,6 +24,10 @@ class SnapshotSeries {
   // Writes one snapshot and updates the XDMF index.
   void write(const sph::Particles& particles, double time_s);
   std::size_t count() const { return entries_.size(); }
+  // A restarted run: the snapshots written before the checkpoint (times, particle counts), whose
+  // files are in the output directory, continue the series.
+  std::vector<double> times() const;
+  void restore(const std::vector<double>& times, std::size_t particles);
 
  private:
   struct Entry {

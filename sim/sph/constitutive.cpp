@@ -1,6 +1,8 @@
 // Constitutive update of the SPH particles (constitutive.hpp).
 #include "sim/sph/constitutive.hpp"
 
+#include "core/error.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -226,6 +228,31 @@ void Constitutive::finish_with(const M& m, Particles& P, const Rates& R, const D
   }
   floor_energy_j_ += floor_j;
   floor_events_ += floored;
+}
+
+void Constitutive::save_state(io::Archive& a) const {
+  a.put("sph/floor_energy_j", floor_energy_j_);
+  a.put("sph/floor_events", static_cast<double>(floor_events_));
+  a.put("sph/y_hard", y_hard_);
+  std::vector<double> mode(failure_.mode.size());
+  for (std::size_t i = 0; i < mode.size(); ++i) mode[i] = static_cast<double>(failure_.mode[i]);
+  a.put("sph/failure_mode", std::move(mode));
+  a.put("sph/crack_normal", failure_.crack_normal);
+}
+
+void Constitutive::load_state(const io::Archive& a, std::size_t n) {
+  floor_energy_j_ = a.scalar("sph/floor_energy_j");
+  floor_events_ = a.count("sph/floor_events");
+  if (!y_hard_.empty()) y_hard_ = a.get("sph/y_hard", n);
+  if (!failure_.mode.empty()) {
+    const auto& mode = a.get("sph/failure_mode", n);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(mode[i] == 0 || mode[i] == 1 || mode[i] == 2))
+        throw InputError(a.where, "'sph/failure_mode': expected 0, 1 or 2");
+      failure_.mode[i] = static_cast<models::FailureMode>(static_cast<int>(mode[i]));
+    }
+    failure_.crack_normal = a.get("sph/crack_normal", 3 * n);
+  }
 }
 
 }  // namespace hvi::sim::sph

@@ -15,6 +15,7 @@
 #include <array>
 #include <vector>
 
+#include "core/archive.hpp"
 #include "sim/models/artificial_stress.hpp"
 #include "sim/models/failure.hpp"
 #include "sim/models/thermal.hpp"
@@ -41,6 +42,9 @@ class Constitutive {
   // raised, since the start.
   double floor_energy_j() const { return floor_energy_j_; }
   std::size_t floor_events() const { return floor_events_; }
+  // The state the models keep between steps, under "sph/" (Solver::save_state).
+  void save_state(io::Archive& a) const;
+  void load_state(const io::Archive& a, std::size_t particles);
 
  private:
   template <class M>

@@ -220,6 +220,69 @@ void Solver::advance(double dt) {
   ++s.nsteps;
 }
 
+namespace {
+
+std::string sph_name(const char* name) {
+  std::string s = "sph/";
+  s += name;
+  return s;
+}
+
+// The particle and rate arrays by their checkpoint names.
+template <class F>
+void for_each_array(Particles& P, Rates& R, F&& f) {
+  f("x", P.x), f("y", P.y), f("z", P.z), f("vx", P.vx), f("vy", P.vy), f("vz", P.vz);
+  f("rho", P.rho), f("e", P.e), f("p", P.p), f("mass", P.mass), f("h", P.h);
+  static constexpr const char* kS[6] = {"s0", "s1", "s2", "s3", "s4", "s5"};
+  static constexpr const char* kSdot[6] = {"rate/sdot0", "rate/sdot1", "rate/sdot2",
+                                           "rate/sdot3", "rate/sdot4", "rate/sdot5"};
+  for (int k = 0; k < 6; ++k) f(kS[k], P.s[k]);
+  f("eps_p", P.eps_p), f("damage", P.damage), f("temperature", P.temperature);
+  f("x0", P.x0), f("y0", P.y0), f("z0", P.z0);
+  f("rate/ax", R.ax), f("rate/ay", R.ay), f("rate/az", R.az), f("rate/drho", R.drho);
+  f("rate/de", R.de), f("rate/xsph_x", R.xsph_x), f("rate/xsph_y", R.xsph_y);
+  f("rate/xsph_z", R.xsph_z), f("rate/signal", R.signal), f("rate/L", R.L);
+  for (int k = 0; k < 6; ++k) f(kSdot[k], R.sdot[k]);
+}
+
+}  // namespace
+
+void Solver::save_state(io::Archive& a) const {
+  Impl& s = *impl_;  // for_each_array hands out the arrays mutable; save only reads them
+  for_each_array(s.P, s.rates,
+                 [&](const char* name, const std::vector<double>& v) { a.put(sph_name(name), v); });
+  a.put_integers("sph/material", s.P.material);
+  a.put("sph/t", s.t);
+  a.put("sph/steps", static_cast<double>(s.nsteps));
+  a.put("sph/dt_stable", s.dt_stable);
+  a.put("sph/boundary_work", s.boundary_work);
+  a.put("sph/driven_active", s.driven.active ? 1.0 : 0.0);
+  s.constitutive.save_state(a);
+}
+
+void Solver::load_state(const io::Archive& a) {
+  Impl& s = *impl_;
+  const std::size_t n = s.P.size();
+  for_each_array(s.P, s.rates, [&](const char* name, std::vector<double>& v) {
+    v = a.get(sph_name(name), v.size());
+  });
+  const auto& material = a.get("sph/material", n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (material[i] != s.P.material[i])
+      throw InputError(a.where, "'sph/material': another particle layout than this scene's");
+  s.t = a.scalar("sph/t");
+  s.nsteps = a.count("sph/steps");
+  s.dt_stable = a.scalar("sph/dt_stable");
+  s.boundary_work = a.scalar("sph/boundary_work");
+  s.driven.active = a.scalar("sph/driven_active") != 0.0;
+  s.constitutive.load_state(a, n);
+  // The neighbour structure of these positions, as the last rate evaluation left it.
+  s.ghosts.clear();
+  s.mirrors.add_ghosts(s.P, 2.0 * s.h, s.ghosts);
+  if (const auto escaped = s.cells.build(s.P, s.ghosts, s.h))
+    throw InputError(a.where, "a particle outside the domain");
+}
+
 EnergyBudget Solver::energy() const {
   const Particles& P = impl_->P;
   EnergyBudget b;

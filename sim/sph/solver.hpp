@@ -41,6 +41,7 @@
 #include <string>
 #include <vector>
 
+#include "core/archive.hpp"
 #include "sim/models/failure.hpp"
 #include "sim/scene.hpp"
 
@@ -131,6 +132,13 @@ class Solver {
   double smoothing_length() const;  // h, m
   double front_face_x() const;      // x of the plate's (discretised) front face
   double back_face_x() const;
+
+  // Checkpoint: every field the next step reads (the particles, the last rates, the models'
+  // state, time and step count), under "sph/". load_state restores it into a solver built from
+  // the same scene, bit for bit (InputError naming the archive for an array of another size),
+  // and rebuilds the neighbour structure so that sample() works at once.
+  void save_state(io::Archive& archive) const;
+  void load_state(const io::Archive& archive);
 
   EnergyBudget energy() const;
   // EnergyBudget::floor_j alone, without the sums over the particles.

@@ -207,4 +207,18 @@ Energy Coupled::energy() const {
   return e;
 }
 
+void Coupled::save_state(io::Archive& a) const {
+  a.put("tie/coupling_work", coupling_work_);
+  a.put("tie/coupling_ahead", coupling_ahead_);
+  a.put("tie/last_dt", last_dt_);
+  a.put("tie/steps", static_cast<double>(steps_));
+}
+
+void Coupled::load_state(const io::Archive& a) {
+  coupling_work_ = a.scalar("tie/coupling_work");
+  coupling_ahead_ = a.scalar("tie/coupling_ahead");
+  last_dt_ = a.scalar("tie/last_dt");
+  steps_ = a.count("tie/steps");
+}
+
 }  // namespace hvi::sim::tie

@@ -65,6 +65,11 @@ class Coupled {
   // built with hole_inset_m >= 2h). The solvers must outlive the stepper.
   Coupled(sph::Solver& sph, fe::Solver& fe);
 
+  // Checkpoint: the tie's work accounts, last step and step count, under "tie/" (the solvers
+  // save their own state).
+  void save_state(io::Archive& archive) const;
+  void load_state(const io::Archive& archive);
+
   double stable_dt() const;
   void advance(double dt);  // both solvers from time() to time() + dt
   double time() const;
