@@ -75,9 +75,36 @@ struct Child {
   pid_t pid = -1;
   std::size_t row = 0;
   Clock::time_point start;
+  double prior_cpu_s = 0.0, prior_wall_s = 0.0;  // of the part run before a resume
 };
 
-pid_t spawn(const Options& o, const Variant& v, const fs::path& dir, int threads) {
+// The settings a run directory's variant.json records.
+std::vector<std::pair<std::string, std::string>> settings_of(const nlohmann::json& marker) {
+  std::vector<std::pair<std::string, std::string>> out;
+  if (const auto it = marker.find("settings"); it != marker.end() && it->is_object())
+    for (const auto& [k, v] : it->items())
+      if (v.is_string()) out.emplace_back(k, v.get<std::string>());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// An interrupted variant of these settings with its checkpoint: the child goes on from it.
+// Returns the CPU and wall time of the part already run.
+std::optional<std::pair<double, double>> resumable(const fs::path& dir, const Variant& v) try {
+  const auto marker = read_json(dir / "variant.json");
+  std::error_code ec;
+  if (!marker || !marker->is_object() || marker->value("status", "") != "interrupted" ||
+      !fs::is_regular_file(dir / "checkpoint.h5", ec))
+    return std::nullopt;
+  auto settings = v.settings;
+  std::sort(settings.begin(), settings.end());
+  if (settings_of(*marker) != settings) return std::nullopt;
+  return std::pair{marker->value("cpu_s", 0.0), marker->value("wall_s", 0.0)};
+} catch (const nlohmann::json::exception&) {
+  return std::nullopt;
+}
+
+pid_t spawn(const Options& o, const Variant& v, const fs::path& dir, int threads, bool resume) {
   std::vector<std::string> args{o.exe.string(), o.simulate_only ? "simulate" : "run",
                                 o.scene.string()};
   std::vector<std::string> sets = o.overrides;
@@ -86,6 +113,7 @@ pid_t spawn(const Options& o, const Variant& v, const fs::path& dir, int threads
   args.insert(args.end(), {"--out", dir.string(), "--quiet", "--threads", std::to_string(threads)});
   if (!o.simulate_only) args.emplace_back("--no-scalograms");
   if (o.force) args.emplace_back("--force");
+  if (resume) args.insert(args.end(), {"--restart", (dir / "checkpoint.h5").string()});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -127,9 +155,7 @@ std::optional<Row> read_variant(const fs::path& dir) try {
   if (!summary || !summary->is_object() || summary->value("interrupted", true)) return std::nullopt;
   Row row;
   row.id = dir.filename().string();
-  if (const auto it = marker->find("settings"); it != marker->end() && it->is_object())
-    for (const auto& [k, v] : it->items())
-      if (v.is_string()) row.settings.emplace_back(k, v.get<std::string>());
+  row.settings = settings_of(*marker);
   read_summary(row, *summary);
   row.cpu_s = marker->value("cpu_s", 0.0);
   row.wall_s = marker->value("wall_s", 0.0);
@@ -265,9 +291,11 @@ Summary run_study(const Options& o) {
       queue.pop_back();
       const fs::path dir = o.out / "runs" / sum.rows[i].id;
       io::ensure_directory(dir);
+      const auto prior = resumable(dir, variants[i]);
       std::error_code ec;
       fs::remove(dir / "variant.json", ec);
-      running.push_back({spawn(o, variants[i], dir, threads), i, Clock::now()});
+      running.push_back({spawn(o, variants[i], dir, threads, prior.has_value()), i, Clock::now(),
+                         prior ? prior->first : 0.0, prior ? prior->second : 0.0});
       sum.rows[i].status = "running";
     }
     int status = 0;
@@ -287,8 +315,8 @@ Summary run_study(const Options& o) {
     const std::size_t c_row = c->row;
     Row& row = sum.rows[c_row];
     const fs::path dir = o.out / "runs" / row.id;
-    row.wall_s = std::chrono::duration<double>(Clock::now() - c->start).count();
-    row.cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+    row.wall_s = c->prior_wall_s + std::chrono::duration<double>(Clock::now() - c->start).count();
+    row.cpu_s = c->prior_cpu_s + static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
                 1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
     running.erase(c);
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

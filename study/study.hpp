@@ -8,7 +8,9 @@
 // Contract: run_study(options) validates every variant's scene (and its work bounds, unless
 // force) before the first run: a bad key or value is an InputError naming it, and nothing runs.
 // Variant vNNN runs into OUT/runs/vNNN with `--set` for its settings; a variant whose
-// OUT/runs/vNNN/variant.json says done, and whose summary.json is there, is read, not run again.
+// OUT/runs/vNNN/variant.json says done, and whose summary.json is there, is read, not run again;
+// one it says interrupted, with the same settings and a checkpoint.h5, goes on from it
+// (--restart), its CPU and wall time the sum of the parts.
 // After each variant OUT/study.csv is rewritten (atomically): variant, the varied keys, the
 // metric columns (error_m, hole_diameter_m, energy_error and the chosen metric, empty where a
 // run has none), cpu_s (the child's CPU time, all threads), wall_s, particles, elements, steps,

@@ -108,11 +108,15 @@ TEST_F(StudyCli, InterruptStopsTheRunningVariantAndKeepsTheTable) {
                                 data("scenes/default.toml"),
                                 "--set",
                                 "time.end_s=20e-6",
+                                "--set",
+                                "time.snapshot_interval_s=2e-6",
+                                "--set",
+                                "resolution.fe_size_m=2e-3",
                                 "--simulate-only",
                                 "--metric",
                                 "energy_error",
                                 "--vary",
-                                "resolution.sph_spacing_m=0.3e-3",
+                                "resolution.sph_spacing_m=0.8e-3",
                                 "--quiet",
                                 "--threads",
                                 "1",
@@ -123,23 +127,34 @@ TEST_F(StudyCli, InterruptStopsTheRunningVariantAndKeepsTheTable) {
   argv.push_back(nullptr);
   pid_t pid = -1;
   ASSERT_EQ(::posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0);
-  // Wait until the variant runs (its log exists), then ^C the study.
-  for (int k = 0; k < 200 && !fs::exists(out / "runs" / "v000" / "log.txt"); ++k)
+  // Once the variant's second snapshot is out it is under way and far from its end: ^C.
+  for (int k = 0;
+       k < 600 && !fs::exists(out / "runs" / "v000" / "snapshots" / "particles_00001.h5"); ++k)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   ::kill(pid, SIGINT);
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
   const std::string csv = read_text(out / "study.csv");
-  EXPECT_NE(csv.find("\nv000,0.3e-3,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nv000,0.8e-3,"), std::string::npos) << csv;
   EXPECT_NE(csv.find(",interrupted\n"), std::string::npos) << csv;
   // The child wrote its partial results and says so; the variant is not taken as done.
   const auto summary = nlohmann::json::parse(read_text(out / "runs" / "v000" / "summary.json"));
   EXPECT_TRUE(summary["interrupted"].get<bool>());
   const auto marker = nlohmann::json::parse(read_text(out / "runs" / "v000" / "variant.json"));
   EXPECT_EQ(marker["status"], "interrupted");
+
+  // Run again: the variant goes on from its checkpoint instead of starting over.
+  std::string again_args;
+  for (std::size_t k = 1; k < args.size(); ++k) again_args += " " + args[k];
+  const auto [code, text] = capture(again_args);
+  EXPECT_EQ(code, 0) << text;
+  EXPECT_NE(text.find("1 variant: 1 run, 0 reused, 0 failed"), std::string::npos) << text;
+  const auto done = nlohmann::json::parse(read_text(out / "runs" / "v000" / "summary.json"));
+  EXPECT_FALSE(done["interrupted"].get<bool>());
+  EXPECT_EQ(done["restarted_from"], (out / "runs" / "v000" / "checkpoint.h5").string());
+  EXPECT_EQ(done["end_time_s"].get<double>(), 20e-6);
 }
 
 }  // namespace
