@@ -93,21 +93,20 @@ std::string Group::label() const {
 
 std::string resolution_key(const std::vector<Row>& rows) {
   if (rows.empty()) return {};
-  for (const auto& [key, unused] : rows.front().settings) {
-    if (key.rfind("resolution.", 0) != 0) continue;
+  auto varied = [&](const std::string& key) {
     std::vector<double> values;
-    bool numeric = true;
     for (const auto& r : rows) {
       const auto v = value_of(r, key);
-      if (!v || !(*v > 0))
-        numeric = false;
-      else
-        values.push_back(*v);
+      if (!v || !(*v > 0)) return false;
+      values.push_back(*v);
     }
     std::sort(values.begin(), values.end());
-    values.erase(std::unique(values.begin(), values.end()), values.end());
-    if (numeric && values.size() >= 2) return key;
-  }
+    return std::unique(values.begin(), values.end()) - values.begin() >= 2;
+  };
+  // The particle spacing sets the cost and most of the error of an impact: it comes first.
+  if (varied("resolution.sph_spacing_m")) return "resolution.sph_spacing_m";
+  for (const auto& [key, unused] : rows.front().settings)
+    if (key.rfind("resolution.", 0) == 0 && varied(key)) return key;
   return {};
 }
 

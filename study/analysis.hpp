@@ -53,7 +53,8 @@ struct Convergence {
   std::vector<Group> groups;
 };
 
-// The first numeric resolution.* key varied with at least two values, else empty.
+// resolution.sph_spacing_m when it is varied (positive numbers, at least two values), else the
+// first such resolution.* key of the first row, else empty.
 std::string resolution_key(const std::vector<Row>& rows);
 Convergence converge(const std::vector<Row>& rows, const std::string& metric,
                      const std::string& key);

@@ -57,6 +57,7 @@ void render_png(const std::filesystem::path& path, const std::vector<Row>& rows,
                                  : fmt::format("each line refines {}; grey: the Pareto front",
                                                short_key(conv.key));
   fo.x_scale = fo.y_scale = plot::Scale::log;
+  fo.legend_below = true;  // never over a point
   plot::Figure fig({xlo / 1.6, xhi * 1.6}, {ylo / 2.0, yhi * 2.0}, fo);
   const cv::Scalar palette[] = {plot::colour::blue, plot::colour::orange, plot::colour::green,
                                 plot::colour::red,  plot::colour::purple, plot::colour::cyan};
@@ -80,6 +81,7 @@ void render_png(const std::filesystem::path& path, const std::vector<Row>& rows,
   for (std::size_t i : pareto)
     if (std::isfinite(x[i])) px.push_back(x[i]), py.push_back(y[i]);
   if (px.size() > 1) fig.line(px, py, cv::Scalar(200, 200, 200), 9);
+  if (px.size() == 1) fig.marker(px[0], py[0], plot::Marker::circle, cv::Scalar(200, 200, 200), 16);
   if (conv.groups.empty()) {
     std::vector<std::size_t> all(rows.size());
     for (std::size_t i = 0; i < rows.size(); ++i) all[i] = i;
@@ -88,9 +90,11 @@ void render_png(const std::filesystem::path& path, const std::vector<Row>& rows,
   for (std::size_t k = 0; k < conv.groups.size(); ++k) {
     const auto& g = conv.groups[k];
     std::string name = g.label();
-    if (g.order) name += fmt::format(": order {:.2f}", *g.order);
+    if (g.order && g.converging) name += fmt::format(": order {:.2f}", *g.order);
+    if (g.order && !g.converging) name += fmt::format(": ~ h^{:.2f}, not converging", *g.order);
     if (g.reference && !error_metric) name += fmt::format(", Richardson {:.5g}", *g.reference);
     if (!g.order && !g.note.empty()) name += ": " + g.note;
+    if (g.order && !g.converging && !error_metric && !g.note.empty()) name += " (" + g.note + ")";
     draw_group(g.rows, palette[k % 6], name);
   }
   legend.push_back({"Pareto front (no run is both cheaper and closer)", plot::colour::grey, false,

@@ -59,8 +59,9 @@ int run_plan(const StudyArgs& a) {
   if (plan.order)
     fmt::print("{} deviation ~ {:.3g} h^{:.2f} over {}\n", study::metric_key(a.metric),
                std::exp(*plan.log_coefficient), *plan.order, plan.resolution_key);
+  // sim::estimate_work counts the whole plate and projectile (no symmetry credit).
   fmt::print("{:>8} {:>10} {:>10} {:>11} {:>11} {:>11} {:>13}\n", "scale", "sph_mm", "fe_mm",
-             "particles", "elements", "wall", study::metric_key(a.metric));
+             "particles*", "elements*", "wall", study::metric_key(a.metric));
   nlohmann::json j{{"budget_s", po.budget_s},
                    {"s_per_particle_step", plan.s_per_particle_step},
                    {"s_per_element_step", plan.s_per_element_step},
@@ -81,6 +82,7 @@ int run_plan(const StudyArgs& a) {
     if (c.deviation) jc["predicted"] = *c.deviation;
     j["candidates"].push_back(jc);
   }
+  fmt::print("* estimated for the whole model (sim/work.hpp: no symmetry credit)\n");
   if (plan.chosen) {
     const auto& c = plan.candidates[*plan.chosen];
     j["chosen"] = *plan.chosen;
@@ -115,12 +117,12 @@ int run_grid(const StudyArgs& a) {
              s.rows.size() == 1 ? "" : "s", s.ran, s.reused, s.failed,
              s.interrupted ? ", interrupted" : "");
   for (const auto& g : s.convergence.groups) {
-    fmt::print("  {}: ", g.label());
-    if (g.order) fmt::print("order {:.2f}", *g.order);
+    std::string line;
+    if (g.order) line += fmt::format("{} {:.2f}", g.converging ? "order" : "slope", *g.order);
     if (g.reference && !study::is_error_metric(study::metric_key(a.metric)))
-      fmt::print(", Richardson {:.6g}", *g.reference);
-    if (!g.note.empty()) fmt::print("{}", g.note);
-    fmt::print("\n");
+      line += fmt::format(", Richardson {:.6g}", *g.reference);
+    if (!g.note.empty()) line += (line.empty() ? "" : "; ") + g.note;
+    fmt::print("  {}: {}\n", g.label(), line);
   }
   fmt::print("wrote {0}/study.csv, {0}/study.png, {0}/study.json\n", a.out);
   if (s.interrupted) {
