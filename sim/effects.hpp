@@ -15,10 +15,11 @@
 
 namespace hvi::sim {
 
-inline constexpr std::array<std::string_view, 19> kEffectOrder = {
+inline constexpr std::array<std::string_view, 20> kEffectOrder = {
     "sph",                       // SPH near field
     "fe",                        // FE far field
     "sph_fe_tie",                // the two tied (docs/tie.md)
+    "fe_subcycling",             // the tied FE at its own step, the SPH sub-stepping in it
     "shock_eos",                 // Mie-Grueneisen from the Us-up Hugoniot
     "linear_eos",                // p = K mu
     "steinberg_guinan",          // pressure- and temperature-dependent strength

@@ -22,7 +22,8 @@ RunModel::RunModel(const Scene& s, int threads) : scene(s) {
     if (sph) fo.hole_inset_m = tie::hole_inset_m(s, *sph);
     fe = std::make_unique<fe::Solver>(s, fo);
   }
-  if (sph && fe) tie = std::make_unique<tie::Coupled>(*sph, *fe);
+  if (sph && fe)
+    tie = std::make_unique<tie::Coupled>(*sph, *fe, s.time.fe_subcycling, s.time.fe_step_fraction);
 }
 
 double RunModel::time() const {
@@ -100,7 +101,10 @@ std::vector<std::string> RunModel::effects() const {
     if (!sph) far.emplace_back("linear_elastic");
     reports.push_back(std::move(far));
   }
-  if (tie) reports.push_back({"sph_fe_tie"});
+  if (tie) {
+    reports.push_back({"sph_fe_tie"});
+    if (tie->subcycling()) reports.push_back({"fe_subcycling"});
+  }
   return merge_effects(reports);
 }
 

@@ -417,8 +417,10 @@ std::vector<std::string> effects(const Scene& s) {
     out.emplace_back("sph");
   }
   if (ph.far_field == FarField::fe) out.emplace_back("fe");
-  if (ph.near_field == NearField::sph && ph.far_field == FarField::fe)
+  if (ph.near_field == NearField::sph && ph.far_field == FarField::fe) {
     out.emplace_back("sph_fe_tie");
+    if (s.time.fe_subcycling) out.emplace_back("fe_subcycling");
+  }
   if (ph.near_field == NearField::sph) {
     out.emplace_back(ph.eos == EosKind::shock ? "shock_eos" : "linear_eos");
     if (ph.strength == StrengthKind::steinberg_guinan) out.emplace_back("steinberg_guinan");

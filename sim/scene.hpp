@@ -56,6 +56,13 @@ struct TimeSpec {
   double cfl = 0.3;
   double snapshot_interval_s = 0.0;  // 0: no field snapshots
   double gauge_rate_hz = 10e6;
+  // SPH near field tied to an FE far field: the FE takes its own stable step and the SPH
+  // sub-steps within it (sim/tie/coupled.hpp) instead of both at the smaller SPH step.
+  bool fe_subcycling = false;
+  // Of the FE's stable step, the step it takes when sub-cycling: at the stability limit (1)
+  // the FE runs a numerical precursor ahead of S0 that the arrival pickers trigger on
+  // (docs/tie.md); 0.5 keeps it below their threshold.
+  double fe_step_fraction = 0.5;
 };
 
 struct PhysicsSpec {

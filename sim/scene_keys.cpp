@@ -113,6 +113,11 @@ std::vector<Key> make_registry(Pending& pending) {
   add("time.cfl", Type::number, "a CFL number in (0, 1]", number(&Scene::time, &TimeSpec::cfl));
   add("time.snapshot_interval_s", Type::number, "an interval >= 0 in s (0: no snapshots)",
       number(&Scene::time, &TimeSpec::snapshot_interval_s));
+  add("time.fe_subcycling", Type::boolean, "true or false",
+      boolean(&Scene::time, &TimeSpec::fe_subcycling));
+  add("time.fe_step_fraction", Type::number,
+      "with time.fe_subcycling, the FE step as a fraction of its stable step, in (0, 1]",
+      number(&Scene::time, &TimeSpec::fe_step_fraction));
   add("time.gauge_rate_hz", Type::number, "a sampling rate > 0 in Hz",
       number(&Scene::time, &TimeSpec::gauge_rate_hz));
 

@@ -193,6 +193,9 @@ Validation validate(const TimeSpec& tm) {
                     tm.gauge_rate_hz, tm.end_s, samples));
   if (!(tm.snapshot_interval_s >= 0.0))
     return problem("time.snapshot_interval_s", "expected >= 0 s");
+  if (!(tm.fe_step_fraction > 0.0 && tm.fe_step_fraction <= 1.0))
+    return problem("time.fe_step_fraction",
+                   fmt::format("expected (0, 1], got {:g}", tm.fe_step_fraction));
   return {};
 }
 

@@ -18,7 +18,8 @@ double hole_inset_m(const Scene& scene, const sph::Solver& sph) {
   return 2.0 * sph.smoothing_length() + 0.5 * scene.resolution.fe_size_m;
 }
 
-Coupled::Coupled(sph::Solver& sph, fe::Solver& fe) : sph_(sph), fe_(fe) {
+Coupled::Coupled(sph::Solver& sph, fe::Solver& fe, bool subcycling, double fe_step_fraction)
+    : sph_(sph), fe_(fe) {
   const auto driven = sph_.driven_particles();
   const auto& P = sph_.particles();
   const auto& g = fe_.grid();
@@ -72,10 +73,14 @@ Coupled::Coupled(sph::Solver& sph, fe::Solver& fe) : sph_(sph), fe_(fe) {
   pos_.resize(3 * bonds_.size());
   vel_.resize(3 * bonds_.size());
   node_f_.resize(nodes_.size());
+  subcycling_ = subcycling;
+  fe_step_fraction_ = fe_step_fraction;
+  owed_.assign(3 * bonds_.size(), 0.0);
 }
 
 double Coupled::stable_dt() const {
-  return std::min(sph_.stable_dt(), fe_.stable_dt());
+  return subcycling_ ? fe_step_fraction_ * fe_.stable_dt()
+                     : std::min(sph_.stable_dt(), fe_.stable_dt());
 }
 
 double Coupled::time() const {
@@ -101,19 +106,10 @@ void Coupled::advance(double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw NumericalError(fmt::format("tie: step {} got dt = {:g} s", steps_ + 1, dt));
   CpuScope whole(advance_cpu_s_);
+  if (subcycling_) return advance_subcycled(dt);
   const std::size_t nb = bonds_.size();
   // 1. SPH forces on the driven band -> nodal forces (partition of unity).
-  const std::vector<double> F = sph_.driven_forces();
-  std::fill(node_f_.begin(), node_f_.end(), std::array<double, 3>{});
-  for (std::size_t k = 0; k < nb; ++k) {
-    const Bond& b = bonds_[k];
-    for (std::size_t a = 0; a < 8; ++a) {
-      auto& f = node_f_[b.slot[a]];
-      for (std::size_t d = 0; d < 3; ++d) f[d] += b.w[a] * F[3 * k + d];
-    }
-  }
-  fe_.clear_coupling_forces();
-  for (std::size_t s = 0; s < nodes_.size(); ++s) fe_.set_coupling_force(nodes_[s], node_f_[s]);
+  set_coupling_forces(sph_.driven_forces(), 1.0);
 
   // 2. Driven positions from u_n; node velocities before the step (for the work).
   std::vector<std::array<double, 3>> v_old(nodes_.size()), u_n(nodes_.size());
@@ -164,6 +160,89 @@ void Coupled::advance(double dt) {
   ++steps_;
 }
 
+void Coupled::set_coupling_forces(const std::vector<double>& F, double scale) {
+  std::fill(node_f_.begin(), node_f_.end(), std::array<double, 3>{});
+  for (std::size_t k = 0; k < bonds_.size(); ++k) {
+    const Bond& b = bonds_[k];
+    for (std::size_t a = 0; a < 8; ++a) {
+      auto& f = node_f_[b.slot[a]];
+      for (std::size_t d = 0; d < 3; ++d) f[d] += b.w[a] * scale * F[3 * k + d];
+    }
+  }
+  fe_.clear_coupling_forces();
+  for (std::size_t s = 0; s < nodes_.size(); ++s) fe_.set_coupling_force(nodes_[s], node_f_[s]);
+}
+
+void Coupled::advance_subcycled(double dt) {
+  const std::size_t nb = bonds_.size();
+  // 1. This kick's impulse: what the band took and the FE has not yet had, plus the force now
+  // over the first half of the coming step (the leapfrog kick is centred on t_n); what that
+  // half actually brings is booked by the sub-steps below, so the next kick corrects it.
+  const double h = 0.5 * (last_dt_ + dt);  // the FE's kick length at t_n
+  const std::vector<double> F = sph_.driven_forces();
+  for (std::size_t i = 0; i < F.size(); ++i) owed_[i] += 0.5 * dt * F[i];
+  set_coupling_forces(owed_, 1.0 / h);
+  std::fill(owed_.begin(), owed_.end(), 0.0);
+  for (std::size_t i = 0; i < F.size(); ++i) owed_[i] = -0.5 * dt * F[i];
+  // 2. The FE step, its tie work (as in advance()), the band's kinematics for the SPH sub-steps.
+  std::vector<std::array<double, 3>> v_old(nodes_.size()), u_n(nodes_.size());
+  for (std::size_t s = 0; s < nodes_.size(); ++s) {
+    v_old[s] = fe_.velocity(nodes_[s]);
+    u_n[s] = fe_.displacement(nodes_[s]);
+  }
+  {
+    CpuScope c(fe_cpu_s_);
+    fe_.advance(dt);
+  }
+  double w = 0.0, ahead = 0.0;
+  for (std::size_t s = 0; s < nodes_.size(); ++s) {
+    const auto vn = fe_.velocity(nodes_[s]);
+    for (std::size_t d = 0; d < 3; ++d) {
+      w += node_f_[s][d] * 0.5 * v_old[s][d] * h;
+      ahead += node_f_[s][d] * 0.5 * vn[d] * h;
+    }
+  }
+  coupling_work_ += coupling_ahead_ + w;
+  coupling_ahead_ = ahead;
+  for (std::size_t k = 0; k < nb; ++k) {
+    const Bond& b = bonds_[k];
+    double x[3] = {b.x0[0], b.x0[1], b.x0[2]}, v[3] = {0.0, 0.0, 0.0};
+    for (std::size_t a = 0; a < 8; ++a) {
+      const std::size_t s = b.slot[a];
+      const auto vn = fe_.velocity(nodes_[s]);
+      for (std::size_t d = 0; d < 3; ++d) {
+        x[d] += b.w[a] * u_n[s][d];
+        v[d] += b.w[a] * vn[d];
+      }
+    }
+    for (std::size_t d = 0; d < 3; ++d) {
+      pos_[3 * k + d] = x[d];
+      vel_[3 * k + d] = v[d];
+    }
+  }
+  sph_.set_driven_state(pos_, vel_);
+  // 3. SPH sub-steps over dt, equal within each re-choice, each within the CFL step; every
+  // half kick's impulse on the band is owed to the FE.
+  double remaining = dt;
+  while (remaining > 0.0) {
+    const double n = std::ceil(remaining / sph_.stable_dt() - 1e-9);
+    const double sub = n <= 1.0 ? remaining : remaining / n;
+    const auto add_half_kick = [&] {
+      const std::vector<double> Fj = sph_.driven_forces();
+      for (std::size_t i = 0; i < Fj.size(); ++i) owed_[i] += 0.5 * sub * Fj[i];
+    };
+    add_half_kick();
+    {
+      CpuScope c(sph_cpu_s_);
+      sph_.advance(sub);
+    }
+    add_half_kick();
+    remaining = n <= 1.0 ? 0.0 : remaining - sub;
+  }
+  last_dt_ = dt;
+  ++steps_;
+}
+
 std::array<double, 3> Coupled::momentum() const {
   std::array<double, 3> p{};
   const auto& P = sph_.particles();
@@ -180,7 +259,10 @@ std::array<double, 3> Coupled::momentum() const {
     const auto v = fe_.velocity(n);
     for (std::size_t d = 0; d < 3; ++d) p[d] += m * v[d];
   }
-  if (last_dt_ > 0.0) {
+  if (subcycling_) {
+    for (std::size_t k = 0; k < bonds_.size(); ++k)
+      for (std::size_t d = 0; d < 3; ++d) p[d] += owed_[3 * k + d];
+  } else if (last_dt_ > 0.0) {
     const std::vector<double> F = sph_.driven_forces();
     for (std::size_t k = 0; k < bonds_.size(); ++k)
       for (std::size_t d = 0; d < 3; ++d) p[d] += 0.5 * last_dt_ * F[3 * k + d];
@@ -212,6 +294,7 @@ void Coupled::save_state(io::Archive& a) const {
   a.put("tie/coupling_ahead", coupling_ahead_);
   a.put("tie/last_dt", last_dt_);
   a.put("tie/steps", static_cast<double>(steps_));
+  a.put("tie/owed", owed_);
 }
 
 void Coupled::load_state(const io::Archive& a) {
@@ -219,6 +302,7 @@ void Coupled::load_state(const io::Archive& a) {
   coupling_ahead_ = a.scalar("tie/coupling_ahead");
   last_dt_ = a.scalar("tie/last_dt");
   steps_ = a.count("tie/steps");
+  owed_ = a.get("tie/owed", owed_.size());
 }
 
 }  // namespace hvi::sim::tie

@@ -33,6 +33,19 @@
 // E is the conserved quantity of the coupled model (the FE force pulse, if
 // any, is the only external work).
 // Time step: stable_dt() = min of the two solvers' stable steps.
+//
+// FE sub-cycling (time.fe_subcycling): the FE takes its own step Delta (time.fe_step_fraction of
+// its stable step) and the SPH
+// sub-steps within it (n equal sub-steps, n the fewest within the SPH's CFL step, re-chosen
+// after each). Over the FE step the driven particles move with N v_{n+1/2}, so the SPH drift
+// still ends them at X + N u_{n+1}. The impulse the band receives in each SPH half kick,
+// F_k(t_j) dt_j / 2, is booked in J_k; the FE's kick at t_n (length h) takes the force
+// N_a I_k / h with I_k = J_k + F_k(t_n) Delta / 2 (the force now over the first half of the
+// coming step, as a centred kick needs), and J_k -= I_k, so the next kick corrects what that
+// half actually brought. The FE receives exactly the impulse the free particles lose, so
+// P = sum_free m v + sum_nodes m v_{n+1/2} + sum_k J_k is conserved to round-off; with one
+// sub-step per FE step the scheme is the single-rate one. The FE then costs one step per Delta
+// instead of one per SPH step.
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -63,7 +76,9 @@ class Coupled {
   // Binds every driven particle to its FE element. Throws InputError when a
   // driven particle lies outside the FE grid or in its cut-out (the FE was not
   // built with hole_inset_m >= 2h). The solvers must outlive the stepper.
-  Coupled(sph::Solver& sph, fe::Solver& fe);
+  // subcycling: the FE step is fe_step_fraction of the FE's stable step (time.fe_step_fraction).
+  Coupled(sph::Solver& sph, fe::Solver& fe, bool subcycling = false, double fe_step_fraction = 1.0);
+  bool subcycling() const { return subcycling_; }
 
   // Checkpoint: the tie's work accounts, last step and step count, under "tie/" (the solvers
   // save their own state).
@@ -101,6 +116,11 @@ class Coupled {
   double coupling_work_ = 0.0;
   double coupling_ahead_ = 0.0;  // part of coupling_work_ acting after the FE's energy time
   double last_dt_ = 0.0;
+  bool subcycling_ = false;
+  double fe_step_fraction_ = 1.0;
+  std::vector<double> owed_;  // sub-cycling: impulse on the band not yet handed to the FE (3/bond)
+  void advance_subcycled(double dt);
+  void set_coupling_forces(const std::vector<double>& per_bond, double scale);
   std::size_t steps_ = 0;
   double sph_cpu_s_ = 0.0, fe_cpu_s_ = 0.0, advance_cpu_s_ = 0.0;
   // Scratch.

@@ -93,6 +93,14 @@ TEST_F(Checkpoint, CoupledSphFeRestartIsBitIdentical) {
                            25);
 }
 
+TEST_F(Checkpoint, SubcycledCoupledRestartIsBitIdentical) {
+  expect_restart_identical(
+      "default.toml",
+      {"resolution.sph_spacing_m=0.8e-3", "resolution.fe_size_m=2e-3", "time.end_s=3e-6",
+       "time.snapshot_interval_s=1e-6", "time.fe_subcycling=true"},
+      12);
+}
+
 TEST_F(Checkpoint, SphOnlyFlyerPlateRestartIsBitIdentical) {
   expect_restart_identical("flyer-plate.toml",
                            {"time.end_s=0.12e-6", "time.snapshot_interval_s=0.05e-6"}, 20);
