@@ -208,12 +208,7 @@ Runner add_run(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "OpenMP threads (0: all)")
       ->capture_default_str()
       ->check(thread_count());
-  cmd->add_option("--checkpoint-interval-s", a->checkpoint_interval_s,
-                  "write OUT/checkpoint.h5 every T s of wall time (^C and SIGTERM always write it)")
-      ->check(number_in(0.0, 1e7));
-  cmd->add_option("--restart", a->restart,
-                  "continue the run a checkpoint holds (same scene and --set; into the --out it "
-                  "was written in)");
+  add_checkpoint_flags(cmd, a->checkpoint_interval_s, a->restart);
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_flag("--no-scalograms", a->no_scalograms, "spectra only in the analysis");
   cmd->add_flag("--force", a->force,

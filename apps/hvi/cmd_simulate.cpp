@@ -45,12 +45,7 @@ Runner add_simulate(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "OpenMP threads (0: all)")
       ->capture_default_str()
       ->check(thread_count());
-  cmd->add_option("--checkpoint-interval-s", args->checkpoint_interval_s,
-                  "write OUT/checkpoint.h5 every T s of wall time (^C and SIGTERM always write it)")
-      ->check(number_in(0.0, 1e7));
-  cmd->add_option("--restart", args->restart,
-                  "continue the run a checkpoint holds (same scene and --set; into the --out it "
-                  "was written in)");
+  add_checkpoint_flags(cmd, args->checkpoint_interval_s, args->restart);
   cmd->add_flag("--quiet", args->quiet, "no progress line");
   cmd->add_flag("--force", args->force,
                 "simulate a scene beyond the work bounds (" + sim::describe({}) + ")");

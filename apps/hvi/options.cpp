@@ -120,4 +120,13 @@ dsp::PickOptions pick_options(const PickFlags& f, dsp::PickOptions o) {
   return o;
 }
 
+void add_checkpoint_flags(CLI::App* cmd, double& interval_s, std::string& restart) {
+  cmd->add_option("--checkpoint-interval-s", interval_s,
+                  "write OUT/checkpoint.h5 every T s of wall time (^C and SIGTERM always write it)")
+      ->check(number_in(0.0, 1e7));
+  cmd->add_option("--restart", restart,
+                  "continue the run a checkpoint holds (same scene and --set; into the --out it "
+                  "was written in)");
+}
+
 }  // namespace hvi::app

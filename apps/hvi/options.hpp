@@ -32,6 +32,9 @@ CLI::Validator number_in(double lo, double hi, bool lo_open = false);
 // A quality-1 pick's standard deviation (locate::kArrivalSigmaRange_s).
 CLI::Validator arrival_sigma();
 
+// --checkpoint-interval-s and --restart, as `hvi simulate` and `hvi run` take them.
+void add_checkpoint_flags(CLI::App* cmd, double& interval_s, std::string& restart);
+
 // The picker flags every command that picks arrivals takes (pick, locate, events).
 struct PickFlags {
   std::string method = "threshold-cfd";

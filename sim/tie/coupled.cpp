@@ -107,11 +107,25 @@ void Coupled::advance(double dt) {
     throw NumericalError(fmt::format("tie: step {} got dt = {:g} s", steps_ + 1, dt));
   CpuScope whole(advance_cpu_s_);
   if (subcycling_) return advance_subcycled(dt);
-  const std::size_t nb = bonds_.size();
   // 1. SPH forces on the driven band -> nodal forces (partition of unity).
   set_coupling_forces(sph_.driven_forces(), 1.0);
 
-  // 2. Driven positions from u_n; node velocities before the step (for the work).
+  // 2. The FE step with these forces; the band's kinematics from it.
+  fe_step_and_band(dt);
+  // 3. SPH step; its drift carries the band to X + N u_{n+1}.
+  {
+    CpuScope c(sph_cpu_s_);
+    sph_.advance(dt);
+  }
+  last_dt_ = dt;
+  ++steps_;
+}
+
+// The FE step of dt with the coupling forces set, the FE's own quadrature of their work, and
+// the driven band placed at X + N u_n moving with N v_{n+1/2}.
+void Coupled::fe_step_and_band(double dt) {
+  const std::size_t nb = bonds_.size();
+  // Driven positions from u_n; node velocities before the step (for the work).
   std::vector<std::array<double, 3>> v_old(nodes_.size()), u_n(nodes_.size());
   for (std::size_t s = 0; s < nodes_.size(); ++s) {
     v_old[s] = fe_.velocity(nodes_[s]);
@@ -151,13 +165,6 @@ void Coupled::advance(double dt) {
     }
   }
   sph_.set_driven_state(pos_, vel_);
-  // 3. SPH step; its drift carries the band to X + N u_{n+1}.
-  {
-    CpuScope c(sph_cpu_s_);
-    sph_.advance(dt);
-  }
-  last_dt_ = dt;
-  ++steps_;
 }
 
 void Coupled::set_coupling_forces(const std::vector<double>& F, double scale) {
@@ -174,7 +181,6 @@ void Coupled::set_coupling_forces(const std::vector<double>& F, double scale) {
 }
 
 void Coupled::advance_subcycled(double dt) {
-  const std::size_t nb = bonds_.size();
   // 1. This kick's impulse: what the band took and the FE has not yet had, plus the force now
   // over the first half of the coming step (the leapfrog kick is centred on t_n); what that
   // half actually brings is booked by the sub-steps below, so the next kick corrects it.
@@ -184,43 +190,8 @@ void Coupled::advance_subcycled(double dt) {
   set_coupling_forces(owed_, 1.0 / h);
   std::fill(owed_.begin(), owed_.end(), 0.0);
   for (std::size_t i = 0; i < F.size(); ++i) owed_[i] = -0.5 * dt * F[i];
-  // 2. The FE step, its tie work (as in advance()), the band's kinematics for the SPH sub-steps.
-  std::vector<std::array<double, 3>> v_old(nodes_.size()), u_n(nodes_.size());
-  for (std::size_t s = 0; s < nodes_.size(); ++s) {
-    v_old[s] = fe_.velocity(nodes_[s]);
-    u_n[s] = fe_.displacement(nodes_[s]);
-  }
-  {
-    CpuScope c(fe_cpu_s_);
-    fe_.advance(dt);
-  }
-  double w = 0.0, ahead = 0.0;
-  for (std::size_t s = 0; s < nodes_.size(); ++s) {
-    const auto vn = fe_.velocity(nodes_[s]);
-    for (std::size_t d = 0; d < 3; ++d) {
-      w += node_f_[s][d] * 0.5 * v_old[s][d] * h;
-      ahead += node_f_[s][d] * 0.5 * vn[d] * h;
-    }
-  }
-  coupling_work_ += coupling_ahead_ + w;
-  coupling_ahead_ = ahead;
-  for (std::size_t k = 0; k < nb; ++k) {
-    const Bond& b = bonds_[k];
-    double x[3] = {b.x0[0], b.x0[1], b.x0[2]}, v[3] = {0.0, 0.0, 0.0};
-    for (std::size_t a = 0; a < 8; ++a) {
-      const std::size_t s = b.slot[a];
-      const auto vn = fe_.velocity(nodes_[s]);
-      for (std::size_t d = 0; d < 3; ++d) {
-        x[d] += b.w[a] * u_n[s][d];
-        v[d] += b.w[a] * vn[d];
-      }
-    }
-    for (std::size_t d = 0; d < 3; ++d) {
-      pos_[3 * k + d] = x[d];
-      vel_[3 * k + d] = v[d];
-    }
-  }
-  sph_.set_driven_state(pos_, vel_);
+  // 2. The FE step, its tie work, the band's kinematics for the SPH sub-steps.
+  fe_step_and_band(dt);
   // 3. SPH sub-steps over dt, equal within each re-choice, each within the CFL step; every
   // half kick's impulse on the band is owed to the FE.
   double remaining = dt;

@@ -121,6 +121,7 @@ class Coupled {
   std::vector<double> owed_;  // sub-cycling: impulse on the band not yet handed to the FE (3/bond)
   void advance_subcycled(double dt);
   void set_coupling_forces(const std::vector<double>& per_bond, double scale);
+  void fe_step_and_band(double dt);
   std::size_t steps_ = 0;
   double sph_cpu_s_ = 0.0, fe_cpu_s_ = 0.0, advance_cpu_s_ = 0.0;
   // Scratch.
