@@ -137,6 +137,7 @@ void ByteWriter::text(const std::string& s) {
 }
 // Both ends are the same binary, so the doubles' bytes go as they are.
 void ByteWriter::f64s(const double* v, std::size_t n) {
+  if (n == 0) return;  // v may be the null data() of an empty vector
   out_.append(reinterpret_cast<const char*>(v), n * sizeof(double));
 }
 
@@ -165,6 +166,7 @@ std::string ByteReader::text() {
 }
 void ByteReader::f64s(double* v, std::size_t n) {
   if (n > room(sizeof(double))) need(in_.size() + 1);
+  if (n == 0) return;  // v may be the null data() of an empty vector
   std::memcpy(v, in_.data() + at_, n * sizeof(double));
   at_ += n * sizeof(double);
 }
