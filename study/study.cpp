@@ -52,6 +52,18 @@ void read_summary(Row& row, const nlohmann::json& s) {
   for (const auto& [key, value] : s.items())
     if (value.is_number() && std::isfinite(value.get<double>()))
       row.metrics[key] = value.get<double>();
+  // Each gauge's numbers as gauges.<id>.<key> (e.g. gauges.g8.arrival_s), and the location's.
+  if (const auto g = s.find("gauges"); g != s.end() && g->is_array())
+    for (const auto& gauge : *g) {
+      if (!gauge.is_object() || !gauge.contains("id") || !gauge["id"].is_string()) continue;
+      for (const auto& [key, value] : gauge.items())
+        if (value.is_number() && std::isfinite(value.get<double>()))
+          row.metrics["gauges." + gauge["id"].get<std::string>() + "." + key] = value.get<double>();
+    }
+  if (const auto l = s.find("location"); l != s.end() && l->is_object())
+    for (const auto& [key, value] : l->items())
+      if (value.is_number() && std::isfinite(value.get<double>()))
+        row.metrics["location." + key] = value.get<double>();
   auto num = [&](const char* key) {
     const auto it = row.metrics.find(key);
     return it == row.metrics.end() ? 0.0 : it->second;

@@ -54,7 +54,8 @@ struct Summary {
 // The columns every study.csv carries, before the chosen metric when it is another.
 inline const std::vector<std::string> kMetricColumns = {"error_m", "hole_diameter_m",
                                                         "energy_error"};
-// "hole" -> "hole_diameter_m"; any other name is a summary.json key as it stands.
+// "hole" -> "hole_diameter_m"; any other name is a summary.json number as it stands: a top-level
+// key, gauges.<id>.<key> (e.g. gauges.g8.arrival_s) or location.<key> (e.g. location.sigma_y_m).
 std::string metric_key(const std::string& metric);
 
 Summary run_study(const Options& options);

@@ -148,9 +148,9 @@ Runner add_study(CLI::App& app) {
   cmd->add_option("--vary", a->varies,
                   "KEY=V1,V2,...: a scene key and its values (repeatable; every combination runs)");
   cmd->add_option("--set", a->overrides, "override a scene key in every variant (repeatable)");
-  cmd->add_option(
-         "--metric", a->metric,
-         "summary.json number to study: error_m, hole (hole_diameter_m), energy_error, ...")
+  cmd->add_option("--metric", a->metric,
+                  "summary.json number to study: error_m, hole (hole_diameter_m), energy_error, "
+                  "gauges.<id>.arrival_s, location.sigma_y_m, ...")
       ->capture_default_str();
   cmd->add_option("--out", a->out, "study directory (default: out/study-<scene file name>)");
   cmd->add_option("--jobs", a->jobs, "variants run side by side")

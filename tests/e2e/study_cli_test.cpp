@@ -80,6 +80,20 @@ TEST_F(StudyCli, RunsTheGridWritesTableFigureAndFitAndResumes) {
                                      out.string());
   EXPECT_EQ(code3, 0) << plan;
   EXPECT_NE(plan.find("cost model from 2 runs"), std::string::npos) << plan;
+
+  // A gauge's number as the metric: re-analysed from the finished runs, a column of its own.
+  const auto [code4, by_gauge] = capture(
+      "study " + data("scenes/default.toml") +
+      " --set time.end_s=1e-6 --simulate-only --metric gauges.g1.peak_compression"
+      " --vary resolution.sph_spacing_m=0.8e-3,0.4e-3 --vary resolution.fe_size_m=2e-3 --quiet"
+      " --out " +
+      out.string());
+  EXPECT_EQ(code4, 0) << by_gauge;
+  EXPECT_NE(by_gauge.find("0 run, 2 reused"), std::string::npos) << by_gauge;
+  const std::string csv4 = read_text(out / "study.csv");
+  EXPECT_NE(csv4.find(",gauges.g1.peak_compression,cpu_s,"), std::string::npos) << csv4;
+  EXPECT_EQ(nlohmann::json::parse(read_text(out / "study.json"))["metric"],
+            "gauges.g1.peak_compression");
   const auto pj = nlohmann::json::parse(read_text(out / "plan.json"));
   EXPECT_GE(pj["candidates"].size(), 5u);
   EXPECT_TRUE(pj.contains("chosen")) << pj.dump();
