@@ -185,7 +185,7 @@ void Coupled::advance_subcycled(double dt) {
   // over the first half of the coming step (the leapfrog kick is centred on t_n); what that
   // half actually brings is booked by the sub-steps below, so the next kick corrects it.
   const double h = 0.5 * (last_dt_ + dt);  // the FE's kick length at t_n
-  const std::vector<double> F = sph_.driven_forces();
+  std::vector<double> F = sph_.driven_forces();
   for (std::size_t i = 0; i < F.size(); ++i) owed_[i] += 0.5 * dt * F[i];
   set_coupling_forces(owed_, 1.0 / h);
   std::fill(owed_.begin(), owed_.end(), 0.0);
@@ -198,16 +198,14 @@ void Coupled::advance_subcycled(double dt) {
   while (remaining > 0.0) {
     const double n = std::ceil(remaining / sph_.stable_dt() - 1e-9);
     const double sub = n <= 1.0 ? remaining : remaining / n;
-    const auto add_half_kick = [&] {
-      const std::vector<double> Fj = sph_.driven_forces();
-      for (std::size_t i = 0; i < Fj.size(); ++i) owed_[i] += 0.5 * sub * Fj[i];
-    };
-    add_half_kick();
+    // F holds the band's forces at the sub-step's start (the last evaluation's).
+    for (std::size_t i = 0; i < F.size(); ++i) owed_[i] += 0.5 * sub * F[i];
     {
       CpuScope c(sph_cpu_s_);
       sph_.advance(sub);
     }
-    add_half_kick();
+    F = sph_.driven_forces();
+    for (std::size_t i = 0; i < F.size(); ++i) owed_[i] += 0.5 * sub * F[i];
     remaining = n <= 1.0 ? 0.0 : remaining - sub;
   }
   last_dt_ = dt;

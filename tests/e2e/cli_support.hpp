@@ -2,8 +2,14 @@
 // Running the hvi command from a test: exit code and stderr, a scratch
 // directory per test, and the bad-input contract (exit 2, one line).
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <chrono>
+#include <thread>
+#include <vector>
 
 #include <algorithm>
 #include <cstdlib>
@@ -11,6 +17,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+
+extern char** environ;
 
 namespace hvi::test {
 
@@ -36,6 +44,22 @@ inline Result run(const std::string& args) {
   in.close();
   fs::remove(err);
   return r;
+}
+
+// Starts `args` (args[0] the program), sends SIGINT once `ready` exists (or after 30 s), and
+// returns the exit code (-1 when it did not exit normally or could not start).
+inline int interrupt_when(std::vector<std::string> args, const fs::path& ready) {
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  if (::posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  for (int k = 0; k < 600 && !fs::exists(ready); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  if (::waitpid(pid, &status, 0) != pid || !WIFEXITED(status)) return -1;
+  return WEXITSTATUS(status);
 }
 
 inline std::string data(const std::string& rel) {

@@ -13,8 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/e2e/cli_support.hpp"
-
-extern char** environ;
+#include "tests/summary_without_timing.hpp"
 
 namespace hvi::test {
 namespace {
@@ -25,12 +24,7 @@ std::string slurp(const fs::path& p) {
 }
 
 nlohmann::json comparable(const fs::path& dir) {
-  auto j = nlohmann::json::parse(slurp(dir / "summary.json"));
-  for (const char* k : {"command_line", "cpu_s", "wall_s", "timing_s", "particle_steps_per_s",
-                        "element_steps_per_s", "restarted_from", "checkpoint"})
-    j.erase(k);
-  if (j.contains("location")) j["location"].erase("timing_s");
-  return j;
+  return summary_without_timing(nlohmann::json::parse(slurp(dir / "summary.json")));
 }
 
 class RestartCli : public Cli {};
@@ -48,19 +42,8 @@ TEST_F(RestartCli, InterruptedRunRestartsToTheSameResults) {
   std::istringstream words(sets);
   for (std::string w; words >> w;) args.push_back(w);
   args.insert(args.end(), {"--out", parts.string()});
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  ASSERT_EQ(::posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0);
   // Once the second snapshot is out the run is under way and far from its end.
-  for (int k = 0; k < 600 && !fs::exists(parts / "snapshots" / "particles_00001.h5"); ++k)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  ::kill(pid, SIGINT);
-  int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFEXITED(status));
-  ASSERT_EQ(WEXITSTATUS(status), 130);
+  ASSERT_EQ(interrupt_when(args, parts / "snapshots" / "particles_00001.h5"), 130);
   const auto stopped = nlohmann::json::parse(slurp(parts / "summary.json"));
   ASSERT_TRUE(stopped["interrupted"].get<bool>());
   EXPECT_EQ(stopped["checkpoint"], "checkpoint.h5");

@@ -15,8 +15,6 @@
 
 #include "tests/e2e/cli_support.hpp"
 
-extern char** environ;
-
 namespace hvi::test {
 namespace {
 
@@ -136,20 +134,8 @@ TEST_F(StudyCli, InterruptStopsTheRunningVariantAndKeepsTheTable) {
                                 "1",
                                 "--out",
                                 out.string()};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  ASSERT_EQ(::posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0);
   // Once the variant's second snapshot is out it is under way and far from its end: ^C.
-  for (int k = 0;
-       k < 600 && !fs::exists(out / "runs" / "v000" / "snapshots" / "particles_00001.h5"); ++k)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  ::kill(pid, SIGINT);
-  int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(interrupt_when(args, out / "runs" / "v000" / "snapshots" / "particles_00001.h5"), 130);
   const std::string csv = read_text(out / "study.csv");
   EXPECT_NE(csv.find("\nv000,0.8e-3,"), std::string::npos) << csv;
   EXPECT_NE(csv.find(",interrupted\n"), std::string::npos) << csv;

@@ -17,6 +17,7 @@
 #include "sim/checkpoint.hpp"
 #include "sim/scene.hpp"
 #include "sim/simulate.hpp"
+#include "tests/summary_without_timing.hpp"
 
 namespace {
 
@@ -29,11 +30,7 @@ std::string bytes(const fs::path& p) {
 }
 
 nlohmann::json summary_without_timing(const fs::path& dir) {
-  auto j = nlohmann::json::parse(bytes(dir / "summary.json"));
-  for (const char* k : {"command_line", "cpu_s", "wall_s", "timing_s", "particle_steps_per_s",
-                        "element_steps_per_s", "restarted_from", "checkpoint"})
-    j.erase(k);
-  return j;
+  return hvi::test::summary_without_timing(nlohmann::json::parse(bytes(dir / "summary.json")));
 }
 
 class Checkpoint : public ::testing::Test {
