@@ -59,6 +59,7 @@ if(HVI_FUZZ)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(par)
 add_subdirectory(dsp)
 add_subdirectory(locate)
 add_subdirectory(vallen)

@@ -6,6 +6,7 @@ packages=(
   libfftw3-dev libeigen3-dev libopencv-dev libhdf5-dev libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libtomlplusplus-dev
   nlohmann-json3-dev libfmt-dev libsqlite3-dev libflac-dev libpugixml-dev ccache
+  libopenmpi-dev openmpi-bin
   clang libclang-rt-14-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
   paraview python3-paraview python3-h5py xvfb

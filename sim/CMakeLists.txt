@@ -21,11 +21,11 @@ hvi_add_module(sim_scene SOURCES ${scene_sources} HEADERS ${scene_headers} DEPS 
 
 hvi_module_files(${dir}/sph sph_sources sph_headers)
 hvi_add_module(sph SOURCES ${sph_sources} HEADERS ${sph_headers}
-               DEPS hvi::sim_models hvi::sim_scene Eigen3::Eigen OpenMP::OpenMP_CXX)
+               DEPS hvi::sim_models hvi::sim_scene hvi::par Eigen3::Eigen OpenMP::OpenMP_CXX)
 
 hvi_module_files(${dir}/fe fe_sources fe_headers)
 hvi_add_module(fe SOURCES ${fe_sources} HEADERS ${fe_headers}
-               DEPS hvi::sim_scene Eigen3::Eigen OpenMP::OpenMP_CXX)
+               DEPS hvi::sim_scene hvi::par Eigen3::Eigen OpenMP::OpenMP_CXX)
 
 hvi_module_files(${dir}/tie tie_sources tie_headers)
 hvi_add_module(tie SOURCES ${tie_sources} HEADERS ${tie_headers} DEPS hvi::sph hvi::fe)

@@ -9,15 +9,17 @@
 
 namespace hvi::sim {
 
-RunModel::RunModel(const Scene& s, int threads) : scene(s) {
+RunModel::RunModel(const Scene& s, int threads, const par::Comm& comm) : scene(s) {
   if (s.physics.near_field == NearField::sph) {
     sph::SolverOptions so;
     so.threads = threads;
+    so.comm = comm;
     sph = std::make_unique<sph::Solver>(s, so);
   }
   if (s.physics.far_field == FarField::fe) {
     fe::Options fo;
     fo.threads = threads;
+    fo.comm = comm;
     // The tie: the SPH band within 2h of the region's edge lies inside FE elements.
     if (sph) fo.hole_inset_m = tie::hole_inset_m(s, *sph);
     fe = std::make_unique<fe::Solver>(s, fo);

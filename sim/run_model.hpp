@@ -27,8 +27,9 @@ struct RunModel {
   std::unique_ptr<fe::Solver> fe;
   std::unique_ptr<tie::Coupled> tie;  // both: declared last, destroyed first
 
-  // threads: OpenMP threads per solver (0: the solvers' default).
-  RunModel(const Scene& s, int threads);
+  // threads: OpenMP threads per solver (0: the solvers' default); comm: the ranks that share
+  // the solvers' passes (par/comm.hpp; the default is one rank).
+  RunModel(const Scene& s, int threads, const par::Comm& comm = {});
 
   double time() const;
   double stable_dt() const;

@@ -9,6 +9,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include <omp.h>
+
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
@@ -59,10 +61,15 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   const double cpu0 = cpu_now();
   SimulationSummary out;
   auto& timing = out.timing;
-  if (!options.out_dir.empty()) io::ensure_directory(options.out_dir);
+  const par::Comm& comm = options.comm;
+  // Every rank holds the same state; rank 0 writes it.
+  const bool writes = !options.out_dir.empty() && comm.rank() == 0;
+  if (writes) io::ensure_directory(options.out_dir);
 
   const double setup0 = cpu_now();
-  RunModel model(scene, options.threads);
+  RunModel model(scene, options.threads, comm);
+  out.ranks = comm.size();
+  out.threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   GaugeSampler gauges(scene, model);
   timing.setup = cpu_now() - setup0;
   out.solvers = model.solvers();
@@ -111,7 +118,7 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   // ParaView series: the particles (particles.xdmf) and the FE plate (plate.xdmf).
   std::unique_ptr<output::SnapshotSeries> snapshots;
   std::unique_ptr<output::PlateSeries> plate_snapshots;
-  const bool snapshotting = !options.out_dir.empty() && scene.time.snapshot_interval_s > 0.0;
+  const bool snapshotting = writes && scene.time.snapshot_interval_s > 0.0;
   if (snapshotting) {
     CpuScope c(timing.output);
     if (model.sph) snapshots = std::make_unique<output::SnapshotSeries>(options.out_dir);
@@ -145,7 +152,8 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
     return scale > 0.0 ? std::abs(model.total_energy() - e0) / scale : 0.0;
   };
 
-  Progress progress(scene.name.empty() ? "simulate" : "simulate " + scene.name, options.progress);
+  Progress progress(scene.name.empty() ? "simulate" : "simulate " + scene.name,
+                    options.progress && comm.rank() == 0);
   double t = model.time();
   auto sample = [&](double* row_out) {
     CpuScope c(timing.gauges);
@@ -246,11 +254,14 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   const std::size_t steps0 = steps;
   std::optional<std::string> failure;
   while (t < end * (1.0 - 1e-12)) {
-    if ((options.stop && options.stop->load()) ||
-        (options.stop_after_steps > 0 && steps >= options.stop_after_steps)) {
+    // A signal may reach the ranks at different steps: they stop together at the first step
+    // any of them saw it (one small reduction per step).
+    const bool stop_here = comm.bit_or(options.stop && options.stop->load() ? 1u : 0u) != 0u ||
+                           (options.stop_after_steps > 0 && steps >= options.stop_after_steps);
+    if (stop_here) {
       out.interrupted = true;
       out.stop_reason = "interrupted";
-      if (!options.out_dir.empty()) save_checkpoint();
+      if (writes) save_checkpoint();
       break;
     }
     double dt = 0.0;
@@ -291,7 +302,7 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
     }
     t = t_new;
     if (snapshotting && t >= next_snapshot - 1e-15) write_snapshots(t);
-    if (options.checkpoint_interval_s > 0.0 && !options.out_dir.empty() &&
+    if (options.checkpoint_interval_s > 0.0 && writes &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >=
             options.checkpoint_interval_s)
       save_checkpoint();
@@ -347,7 +358,7 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
     timing.fe = model.fe_cpu_s;
   }
   timing.coupled = model.coupled_cpu_s;
-  if (!options.out_dir.empty()) {
+  if (writes) {
     // Everything but summary.json itself, which carries the figures.
     CpuScope c(timing.output);
     write_outputs(scene, out, options.out_dir);
@@ -355,10 +366,10 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   out.wall_s =
       prior_wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   timing.total = cpu_now() - cpu0;
-  out.cpu_s = prior_cpu + timing.total;
+  out.cpu_s = prior_cpu + comm.sum(timing.total);
   // A caller that extends the summary writes it once itself, unless the run
   // failed: the summary then never reaches the caller (SimulateOptions).
-  if (!options.out_dir.empty() && (options.write_summary || failure))
+  if (writes && (options.write_summary || failure))
     io::write_json(options.out_dir / "summary.json", out.to_json());
   if (failure) throw NumericalError(*failure);
   return out;

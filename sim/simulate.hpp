@@ -38,6 +38,7 @@
 #include <atomic>
 #include <filesystem>
 
+#include "par/comm.hpp"
 #include "sim/hole.hpp"  // estimate_hole, for the callers that read summary.hole_*
 #include "sim/interrupt.hpp"
 #include "sim/scene.hpp"
@@ -67,6 +68,10 @@ struct SimulateOptions {
   // are those of the uninterrupted run, bit for bit, but for the timing figures; the snapshot
   // files written before the checkpoint must be in out_dir.
   std::filesystem::path restart;
+  // The ranks of an MPI run (par/comm.hpp): every rank runs the whole model and shares its
+  // passes; rank 0 alone writes (out_dir, the progress line) and all ranks stop at the same
+  // step when any of them is asked to. cpu_s in the summary is the sum over the ranks.
+  par::Comm comm;
 };
 
 // Runs the scene. A NumericalError from a solver ends the run: what was sampled

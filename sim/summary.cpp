@@ -16,6 +16,8 @@ nlohmann::json SimulationSummary::to_json() const {
   j["steps"] = steps;
   j["wall_s"] = wall_s;
   j["cpu_s"] = cpu_s;
+  j["ranks"] = ranks;
+  j["threads"] = threads;
   auto opt = [](const std::optional<double>& v) {
     return v ? nlohmann::json(*v) : nlohmann::json();
   };

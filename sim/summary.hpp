@@ -62,7 +62,9 @@ struct SimulationSummary {
   std::vector<std::string> warnings;
   std::size_t steps = 0;
   double wall_s = 0.0;
-  double cpu_s = 0.0;  // process CPU seconds of the whole call (timing.total)
+  double cpu_s = 0.0;  // process CPU seconds of the whole call, summed over the ranks
+  int ranks = 1;       // MPI processes (par/comm.hpp)
+  int threads = 1;     // OpenMP threads per rank
   ComponentTiming timing;
   std::vector<std::string> solvers;  // the solvers built: "sph", "fe", "tie"
   std::size_t sph_steps = 0;         // steps the SPH solver took (0: none built)

@@ -7,6 +7,9 @@ set(hvi_test_defs HVI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HVI_DATA_DIR="${PROJECT
 if(HVI_APPS)
   list(APPEND hvi_test_defs HVI_EXE="$<TARGET_FILE:hvi>")
 endif()
+if(HVI_WITH_MPI AND MPIEXEC_EXECUTABLE)
+  list(APPEND hvi_test_defs HVI_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 
 function(hvi_add_tests module)
   file(GLOB all CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
@@ -42,7 +45,7 @@ set_source_files_properties(dsp/spectrum_test.cpp sim/models_test.cpp locate/aut
                             sim/tie_timing_test.cpp sim/work_test.cpp
                             PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
-hvi_add_tests(core hvi::core hvi::core_h5 hvi::core_plot)
+hvi_add_tests(core hvi::core hvi::core_h5 hvi::core_plot hvi::par)
 hvi_add_tests(dsp hvi::dsp)
 hvi_add_tests(locate hvi::locate hvi::core_plot)
 hvi_add_tests(sim hvi::sim hvi::core_h5)

@@ -71,7 +71,7 @@ class SummaryOnExit {
   bool written_ = false;
 };
 
-int run_pipeline(const RunArgs& a) {
+int run_pipeline(const RunArgs& a, const par::Comm& comm) {
   const sim::Scene scene = sim::load_scene(a.scene, a.overrides);
   if (!a.force) sim::check_work(scene, a.scene);
   // What would only fail after the simulation fails now.
@@ -85,18 +85,21 @@ int run_pipeline(const RunArgs& a) {
     throw InputError(a.scene, fmt::format("{} sensor(s): `hvi run` locates the impact and needs at "
                                           "least 3 (`hvi simulate` runs without)",
                                           scene.sensors.size()));
+  sim::SimulateOptions sim_options;
+  sim_options.threads = a.threads;
+  sim_options.checkpoint_interval_s = a.checkpoint_interval_s;
+  sim_options.restart = a.restart;
+  sim_options.comm = comm;
+  // The other ranks share the simulation; rank 0 analyses and locates.
+  if (comm.rank() != 0) return simulate_as_follower(scene, sim_options);
   const std::filesystem::path out = a.out;
   io::OutputDirectory out_dir(out, {"summary.json", "gauges.h5", "traces.csv", "sensors.csv",
                                     "arrivals.csv", "location.json", "image.png"});
 
   sim::InterruptGuard interrupt;
-  sim::SimulateOptions sim_options;
   sim_options.out_dir = out;
   sim_options.progress = !a.quiet;
-  sim_options.threads = a.threads;
   sim_options.stop = interrupt.flag();
-  sim_options.checkpoint_interval_s = a.checkpoint_interval_s;
-  sim_options.restart = a.restart;
   // summary.json is written once, below, with the location in it (or as the
   // simulation left it when a later stage stops the pipeline).
   sim_options.write_summary = false;
@@ -191,7 +194,7 @@ int run_pipeline(const RunArgs& a) {
 
 }  // namespace
 
-Runner add_run(CLI::App& app) {
+Runner add_run(CLI::App& app, par::Comm comm) {
   auto a = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand(
       "run",
@@ -213,7 +216,7 @@ Runner add_run(CLI::App& app) {
   cmd->add_flag("--no-scalograms", a->no_scalograms, "spectra only in the analysis");
   cmd->add_flag("--force", a->force,
                 "simulate a scene beyond the work bounds (" + sim::describe({}) + ")");
-  return [a] {
+  return [a, comm] {
     if (!a->speed.empty() && a->speed != "auto") {
       const double v = parse_number(a->speed, "--speed");
       if (!(v >= 10.0 && v <= 1e5))
@@ -222,7 +225,7 @@ Runner add_run(CLI::App& app) {
     }
     if (a->out.empty())
       a->out = (std::filesystem::path("out") / std::filesystem::path(a->scene).stem()).string();
-    return run_pipeline(*a);
+    return run_pipeline(*a, comm);
   };
 }
 

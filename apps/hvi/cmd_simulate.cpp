@@ -32,7 +32,7 @@ struct SimulateArgs {
 
 }  // namespace
 
-Runner add_simulate(CLI::App& app) {
+Runner add_simulate(CLI::App& app, par::Comm comm) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* cmd = app.add_subcommand(
       "simulate", "Simulate an impact scene (SPH near field, FE far field) and record its gauges");
@@ -50,19 +50,21 @@ Runner add_simulate(CLI::App& app) {
   cmd->add_flag("--force", args->force,
                 "simulate a scene beyond the work bounds (" + sim::describe({}) + ")");
 
-  return [args] {
+  return [args, comm] {
     const sim::Scene scene = sim::load_scene(args->scene, args->overrides);
     if (!args->force) sim::check_work(scene, args->scene);
+    sim::SimulateOptions options;
+    options.threads = args->threads;
+    options.checkpoint_interval_s = args->checkpoint_interval_s;
+    options.restart = args->restart;
+    options.comm = comm;
+    if (comm.rank() != 0) return simulate_as_follower(scene, options);
     io::OutputDirectory out_dir(args->out,
                                 {"summary.json", "gauges.h5", "traces.csv", "sensors.csv"});
     sim::InterruptGuard interrupt;
-    sim::SimulateOptions options;
     options.out_dir = args->out;
     options.progress = !args->quiet;
-    options.threads = args->threads;
     options.stop = interrupt.flag();
-    options.checkpoint_interval_s = args->checkpoint_interval_s;
-    options.restart = args->restart;
     const sim::SimulationSummary s = sim::simulate(scene, options);
     out_dir.finish();
     std::string effects;

@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "par/comm.hpp"
+
 namespace hvi::app {
 
 using Runner = std::function<int()>;
@@ -14,8 +16,9 @@ Runner add_dispersion(CLI::App& app);
 Runner add_pick(CLI::App& app);
 Runner add_analyze(CLI::App& app);
 Runner add_locate(CLI::App& app);
-Runner add_simulate(CLI::App& app);
-Runner add_run(CLI::App& app);
+// simulate and run share their work between the ranks of an MPI run (comm).
+Runner add_simulate(CLI::App& app, par::Comm comm);
+Runner add_run(CLI::App& app, par::Comm comm);
 Runner add_convert(CLI::App& app);
 Runner add_events(CLI::App& app);
 Runner add_materials(CLI::App& app);

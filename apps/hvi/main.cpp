@@ -16,6 +16,7 @@
 #include "apps/hvi/commands.hpp"
 #include "core/error.hpp"
 #include "core/version.hpp"
+#include "par/comm.hpp"
 
 namespace {
 
@@ -45,9 +46,25 @@ std::string nearest_hint(const std::string& typed, const std::vector<std::string
   return " (did you mean '" + best + "'?)";
 }
 
+// One line on stderr and the exit code. In an MPI run every rank holds the same state, so an
+// error of the inputs or the numerics is every rank's (rank 0 says it); any other may be one
+// rank's alone, which says it, and the run ends on every rank, as the others may be waiting
+// for it in a collective.
+int fail(const hvi::par::Comm& world, int code, const std::string& message, bool every_rank) {
+  if (world.rank() == 0 || !every_rank)
+    fmt::print(stderr, "{}{}\n", world.serial() ? "" : fmt::format("[rank {}] ", world.rank()),
+               message);
+  if (world.serial()) return code;
+  std::fflush(stderr);
+  world.abort(code);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // MPI only when mpirun started us (par/comm.hpp); otherwise one rank and no MPI at all.
+  hvi::par::Session mpi(argc, argv);
+  const hvi::par::Comm world = mpi.world();
   // Past a file-size limit (ulimit -f) the kernel would kill us with SIGXFSZ
   // mid-write; ignored, the write fails with EFBIG and is reported like a full
   // disk: one line, exit 1, no file left under its final name.
@@ -61,7 +78,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("hvi ") + hvi::build_version());
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, hvi::app::Runner>> commands;
-  auto add = [&](hvi::app::Runner (*make)(CLI::App&)) {
+  auto add = [&](auto make) {
     const auto before = app.get_subcommands({}).size();
     auto runner = make(app);
     commands.emplace_back(app.get_subcommands({}).at(before), std::move(runner));
@@ -70,8 +87,8 @@ int main(int argc, char** argv) {
   add(hvi::app::add_pick);
   add(hvi::app::add_analyze);
   add(hvi::app::add_locate);
-  add(hvi::app::add_simulate);
-  add(hvi::app::add_run);
+  add([&](CLI::App& a) { return hvi::app::add_simulate(a, world); });
+  add([&](CLI::App& a) { return hvi::app::add_run(a, world); });
   add(hvi::app::add_convert);
   add(hvi::app::add_events);
   add(hvi::app::add_materials);
@@ -134,13 +151,12 @@ int main(int argc, char** argv) {
       if (sub->parsed()) return run();
     return 1;
   } catch (const hvi::InputError& e) {
-    fmt::print(stderr, "hvi: error: {}\n", e.what());
-    return 2;
+    return fail(world, 2, fmt::format("hvi: error: {}", e.what()), true);
+  } catch (const hvi::NumericalError& e) {
+    return fail(world, 1, fmt::format("hvi: error: {}", e.what()), true);
   } catch (const hvi::WriteError& e) {
-    fmt::print(stderr, "hvi: error: {}\n", e.what());
-    return 1;
+    return fail(world, 1, fmt::format("hvi: error: {}", e.what()), false);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "hvi: internal error: {}\n", e.what());
-    return 1;
+    return fail(world, 1, fmt::format("hvi: internal error: {}", e.what()), false);
   }
 }

@@ -129,4 +129,13 @@ void add_checkpoint_flags(CLI::App* cmd, double& interval_s, std::string& restar
                   "was written in)");
 }
 
+int simulate_as_follower(const sim::Scene& scene, sim::SimulateOptions options) {
+  sim::InterruptGuard interrupt;
+  options.out_dir.clear();
+  options.progress = false;
+  options.stop = interrupt.flag();
+  const sim::SimulationSummary s = sim::simulate(scene, options);
+  return s.interrupted ? (interrupt.requested() ? interrupt.exit_code() : 130) : 0;
+}
+
 }  // namespace hvi::app

@@ -8,6 +8,7 @@
 
 #include "dsp/pickers.hpp"
 #include "locate/option_bounds.hpp"
+#include "sim/simulate.hpp"
 
 namespace hvi::app {
 
@@ -34,6 +35,10 @@ CLI::Validator arrival_sigma();
 
 // --checkpoint-interval-s and --restart, as `hvi simulate` and `hvi run` take them.
 void add_checkpoint_flags(CLI::App* cmd, double& interval_s, std::string& restart);
+
+// A rank other than 0 of an MPI run of `hvi simulate` or `hvi run`: the same simulation, its
+// share of the passes, nothing written or printed. Exit code as rank 0's: 130 when stopped.
+int simulate_as_follower(const sim::Scene& scene, sim::SimulateOptions options);
 
 // The picker flags every command that picks arrivals takes (pick, locate, events).
 struct PickFlags {

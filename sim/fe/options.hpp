@@ -8,6 +8,7 @@
 // description of the experiment.
 #include <functional>
 
+#include "par/comm.hpp"
 #include "sim/fe/element.hpp"
 
 namespace hvi::sim::fe {
@@ -31,6 +32,9 @@ struct Options {
   // the point and direction stay those of the scene.
   std::function<double(double)> force_history;
   int threads = 0;  // 0: OpenMP default from 50,000 elements, 1 below
+  // The ranks that share the element forces (par/comm.hpp): each computes a slab of element
+  // columns (j); every rank holds and updates every node, bit for bit as one rank would.
+  par::Comm comm;
 };
 
 }  // namespace hvi::sim::fe

@@ -26,6 +26,7 @@ Solver::Solver(const Scene& scene, Options options) : impl_(std::make_unique<Imp
   s.build_absorbing_layer(scene);
   s.build_force_pulse(scene);
   s.choose_threads();
+  s.split_columns();
 }
 
 Solver::~Solver() = default;

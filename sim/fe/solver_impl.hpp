@@ -37,6 +37,10 @@ struct Solver::Impl {
   std::vector<std::pair<int, int>> segments_plain, segments_hole;
   std::vector<std::vector<double>> buffers;  // per thread
   int threads = 1;
+  // The ranks' element columns: rank r computes j in [columns[r], columns[r + 1]) (one rank, or
+  // a grid of fewer columns than ranks: every rank computes all).
+  std::vector<std::size_t> columns;
+  std::vector<double> row_buffer, mine, all;  // exchange buffers
   // The modelled part of the plate in-plane (from a symmetry plane, if any).
   double ylo = 0, yhi = 0, zlo = 0, zhi = 0;
   MirrorPlanes mirrors;   // y: a symmetry plane at y_m (also for strip_y), z likewise
@@ -66,10 +70,19 @@ struct Solver::Impl {
   void build_absorbing_layer(const Scene& scene);
   void build_force_pulse(const Scene& scene);
   void choose_threads();  // and the per-thread line buffers
+  void split_columns();   // columns, from the elements per column
 
   // One step (solver_step.cpp).
   void step(double dt);
-  void internal_forces();  // a[d] = K u (force, before conversion)
+  void internal_forces();                          // a[d] = K u (force, before conversion)
+  void column_forces(int colour, int j0, int j1);  // the columns of one colour in [j0, j1)
+  bool distributed() const { return columns.size() > 2; }
+  // Rows of nodes [j0, j1] as one span per component and i: pack (to_buffer) or unpack.
+  void copy_rows(int j0, int j1, double* buffer, bool to_buffer);
+  void exchange_boundary_rows();  // after colour 0: the partial sums of the shared rows
+  void gather_rows();             // after colour 1: every rank's rows to every rank
+  int owned_row_first(std::size_t rank) const;
+  int owned_row_last(std::size_t rank) const;  // inclusive
   std::vector<NodalForce> external_forces(double time) const;
   template <bool Damped>
   void update(double dt, const std::vector<NodalForce>& ext);

@@ -192,4 +192,26 @@ void Solver::Impl::choose_threads() {
                  std::vector<double>(24 * static_cast<std::size_t>(g.nz)));
 }
 
+void Solver::Impl::split_columns() {
+  const int ranks = opt.comm.size();
+  columns = {0, static_cast<std::size_t>(g.ny)};
+  if (ranks == 1 || g.ny < 2 * ranks) return;
+  // A column's cost is its elements: nx lines of the segments it has.
+  auto elements_of = [&](const std::vector<std::pair<int, int>>& segs) {
+    double n = 0.0;
+    for (const auto& [kb, ke] : segs) n += ke - kb;
+    return n * g.nx;
+  };
+  std::vector<double> weight(static_cast<std::size_t>(g.ny));
+  for (int j = 0; j < g.ny; ++j) {
+    const bool holed = g.has_hole() && j >= g.hole_j0 && j < g.hole_j1;
+    weight[static_cast<std::size_t>(j)] = elements_of(holed ? segments_hole : segments_plain);
+  }
+  auto split = par::split_by_weight(weight, ranks);
+  // Every rank needs two columns at least (one per colour keeps the boundary exchange simple).
+  for (std::size_t r = 0; r + 1 < split.size(); ++r)
+    if (split[r + 1] < split[r] + 2) return;
+  columns = std::move(split);
+}
+
 }  // namespace hvi::sim::fe

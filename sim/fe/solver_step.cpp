@@ -1,6 +1,7 @@
 // One explicit step of the FE far field: element forces, loads, leapfrog update.
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -26,46 +27,139 @@ void Solver::Impl::step(double dt) {
   ++nsteps;
 }
 
-// Elements of a j colour (every other row) share no nodes, so the rows of one
-// colour scatter their forces in parallel without atomics.
+// Elements of a j colour (every other column) share no nodes, so the columns of one colour
+// scatter their forces in parallel without atomics. A node's force is the sum over its
+// elements in a fixed order (colour 0, then colour 1; i ascending), whatever the threads.
+//
+// Over several ranks (Options::comm) each rank sweeps its slab of columns [j0, j1). The row
+// of nodes j0 it shares with the rank below gets its colour-0 contributions on one of the two
+// ranks and its colour-1 contributions on the other: the colour-0 rank hands its partial sums
+// over before colour 1 and the other rank goes on adding to them, so that the sum is the
+// one-rank sum, bit for bit. Then every rank's rows go to every rank.
 void Solver::Impl::internal_forces() {
-  const std::size_t N = n_nodes;
-  const int nx = g.nx, ny = g.ny;
+  const auto me = static_cast<std::size_t>(opt.comm.rank());
+  const int j0 = distributed() ? static_cast<int>(columns[me]) : 0;
+  const int j1 = distributed() ? static_cast<int>(columns[me + 1]) : g.ny;
+  if (!distributed()) {
+    const std::size_t N = n_nodes;
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (std::size_t n = 0; n < N; ++n) a[0][n] = a[1][n] = a[2][n] = 0.0;
+  } else {
+    const std::size_t run = static_cast<std::size_t>(j1 - j0 + 1) * (g.nz + 1);
+    for (int d = 0; d < 3; ++d)
+      for (int i = 0; i <= g.nx; ++i) std::fill_n(a[d].begin() + g.node(i, j0, 0), run, 0.0);
+  }
+  column_forces(0, j0, j1);
+  if (distributed()) exchange_boundary_rows();
+  column_forces(1, j0, j1);
+  if (distributed()) gather_rows();
+}
+
+void Solver::Impl::column_forces(int colour, int j0, int j1) {
+  const int nx = g.nx;
+  const int first = j0 + ((j0 & 1) != colour ? 1 : 0);
 #pragma omp parallel num_threads(threads)
   {
-#pragma omp for schedule(static)
-    for (std::size_t n = 0; n < N; ++n) a[0][n] = a[1][n] = a[2][n] = 0.0;
     std::vector<double>& buf = buffers[static_cast<std::size_t>(omp_get_thread_num())];
     const double* uu[3] = {u[0].data(), u[1].data(), u[2].data()};
-    for (int colour = 0; colour < 2; ++colour) {
 #pragma omp for schedule(static)
-      for (int j = colour; j < ny; j += 2) {
-        const bool holed = g.has_hole() && j >= g.hole_j0 && j < g.hole_j1;
-        const auto& segs = holed ? segments_hole : segments_plain;
-        for (int i = 0; i < nx; ++i) {
-          const std::size_t line[4] = {g.node(i, j, 0), g.node(i, j + 1, 0), g.node(i + 1, j, 0),
-                                       g.node(i + 1, j + 1, 0)};
-          for (const auto& [kb0, ke0] : segs) {
-            const auto kb = static_cast<std::size_t>(kb0), ke = static_cast<std::size_t>(ke0);
-            const std::size_t nk = ke - kb;
-            detail::line_forces(blocks, uu, line, kb, ke, buf.data());
-            for (int d = 0; d < 3; ++d) {
-              double* __restrict f = a[d].data();
-              for (int ab = 0; ab < 4; ++ab) {
-                // Corner n = 4a + 2b + c with (a, b) = (ab >> 1, ab & 1).
-                const int n0 = 4 * (ab >> 1) + 2 * (ab & 1);
-                const double* __restrict b0 =
-                    buf.data() + static_cast<std::size_t>(d * 8 + n0) * nk;
-                const double* __restrict b1 = b0 + nk;
-                double* __restrict fl = f + line[ab] + kb;
-                for (std::size_t q = 0; q < nk; ++q) fl[q] += b0[q];
-                for (std::size_t q = 0; q < nk; ++q) fl[q + 1] += b1[q];
-              }
+    for (int j = first; j < j1; j += 2) {
+      const bool holed = g.has_hole() && j >= g.hole_j0 && j < g.hole_j1;
+      const auto& segs = holed ? segments_hole : segments_plain;
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t line[4] = {g.node(i, j, 0), g.node(i, j + 1, 0), g.node(i + 1, j, 0),
+                                     g.node(i + 1, j + 1, 0)};
+        for (const auto& [kb0, ke0] : segs) {
+          const auto kb = static_cast<std::size_t>(kb0), ke = static_cast<std::size_t>(ke0);
+          const std::size_t nk = ke - kb;
+          detail::line_forces(blocks, uu, line, kb, ke, buf.data());
+          for (int d = 0; d < 3; ++d) {
+            double* __restrict f = a[d].data();
+            for (int ab = 0; ab < 4; ++ab) {
+              // Corner n = 4a + 2b + c with (a, b) = (ab >> 1, ab & 1).
+              const int n0 = 4 * (ab >> 1) + 2 * (ab & 1);
+              const double* __restrict b0 = buf.data() + static_cast<std::size_t>(d * 8 + n0) * nk;
+              const double* __restrict b1 = b0 + nk;
+              double* __restrict fl = f + line[ab] + kb;
+              for (std::size_t q = 0; q < nk; ++q) fl[q] += b0[q];
+              for (std::size_t q = 0; q < nk; ++q) fl[q + 1] += b1[q];
             }
           }
         }
       }
     }
+  }
+}
+
+void Solver::Impl::copy_rows(int j0, int j1, double* buffer, bool to_buffer) {
+  const std::size_t run = static_cast<std::size_t>(j1 - j0 + 1) * (g.nz + 1);
+  for (int d = 0; d < 3; ++d)
+    for (int i = 0; i <= g.nx; ++i) {
+      double* row = a[d].data() + g.node(i, j0, 0);
+      if (to_buffer)
+        std::copy_n(row, run, buffer);
+      else
+        std::copy_n(buffer, run, row);
+      buffer += run;
+    }
+}
+
+// The row b between rank r - 1 (column b - 1) and rank r (column b): the rank whose column
+// there is of colour 0 sends its partial sums, the other receives them and owns the row.
+void Solver::Impl::exchange_boundary_rows() {
+  const int me = opt.comm.rank(), ranks = opt.comm.size();
+  row_buffer.resize(3 * static_cast<std::size_t>(g.nx + 1) * (g.nz + 1));
+  const int lower = static_cast<int>(columns[static_cast<std::size_t>(me)]);
+  const int upper = static_cast<int>(columns[static_cast<std::size_t>(me) + 1]);
+  constexpr int kTag = 7001;
+  // Sends first, then receives: each shared row goes one way only, so no two ranks wait on
+  // each other's sends.
+  if (me > 0 && (lower & 1) == 0) {
+    copy_rows(lower, lower, row_buffer.data(), true);
+    opt.comm.send(me - 1, row_buffer, kTag);
+  }
+  if (me + 1 < ranks && ((upper - 1) & 1) == 0) {
+    copy_rows(upper, upper, row_buffer.data(), true);
+    opt.comm.send(me + 1, row_buffer, kTag);
+  }
+  if (me > 0 && (lower & 1) == 1) {
+    opt.comm.receive(me - 1, row_buffer, kTag);
+    copy_rows(lower, lower, row_buffer.data(), false);
+  }
+  if (me + 1 < ranks && ((upper - 1) & 1) == 1) {
+    opt.comm.receive(me + 1, row_buffer, kTag);
+    copy_rows(upper, upper, row_buffer.data(), false);
+  }
+}
+
+// Rank r owns its rows [columns[r], columns[r + 1]], less a shared row the rank beside it owns.
+int Solver::Impl::owned_row_first(std::size_t rank) const {
+  const int lower = static_cast<int>(columns[rank]);
+  return rank == 0 || (lower & 1) == 1 ? lower : lower + 1;
+}
+int Solver::Impl::owned_row_last(std::size_t rank) const {
+  const int upper = static_cast<int>(columns[rank + 1]);
+  return rank + 2 == columns.size() || (upper & 1) == 0 ? upper : upper - 1;
+}
+
+void Solver::Impl::gather_rows() {
+  const std::size_t ranks = columns.size() - 1;
+  const std::size_t per_row = 3 * static_cast<std::size_t>(g.nx + 1) * (g.nz + 1);
+  std::vector<std::size_t> counts(ranks);
+  std::size_t total = 0;
+  for (std::size_t r = 0; r < ranks; ++r) {
+    counts[r] = per_row * static_cast<std::size_t>(owned_row_last(r) - owned_row_first(r) + 1);
+    total += counts[r];
+  }
+  const auto me = static_cast<std::size_t>(opt.comm.rank());
+  mine.resize(counts[me]);
+  copy_rows(owned_row_first(me), owned_row_last(me), mine.data(), true);
+  all.resize(total);
+  opt.comm.allgatherv(mine, counts, all);
+  std::size_t at = 0;
+  for (std::size_t r = 0; r < ranks; ++r) {
+    if (r != me) copy_rows(owned_row_first(r), owned_row_last(r), all.data() + at, false);
+    at += counts[r];
   }
 }
 

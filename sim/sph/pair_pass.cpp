@@ -102,16 +102,77 @@ detail::PassContext PairPass::context(const CellList& C, std::size_t n, Rates& R
 
 // Every particle's rates are written by one thread only, so the schedule can be dynamic (a
 // loaded machine deschedules threads unevenly) and the results still do not depend on it.
+std::pair<std::size_t, std::size_t> PairPass::share(const CellList& C, std::size_t n) {
+  const std::size_t nc = C.occupied_cells();
+  if (terms_.comm.serial()) return {0, nc};
+  // A cell's gather costs about its particles times their neighbours; the neighbours vary
+  // little inside the body, so the particles alone weigh it (ghost slots cost nothing).
+  const CellGrid g = C.grid();
+  const auto& order = C.order();
+  std::vector<double> weight(nc, 0.0);
+  for (std::size_t c = 0; c < nc; ++c)
+    for (std::size_t k = g.cell_start[c]; k < g.cell_start[c + 1]; ++k)
+      if (order[k] < n) weight[c] += 1.0;
+  cell_bounds_ = par::split_by_weight(weight, terms_.comm.size());
+  const auto r = static_cast<std::size_t>(terms_.comm.rank());
+  return {cell_bounds_[r], cell_bounds_[r + 1]};
+}
+
+void PairPass::exchange(const CellList& C, std::size_t n, bool strength, bool xsph, Rates& R) {
+  if (terms_.comm.serial()) return;
+  const CellGrid g = C.grid();
+  const auto& order = C.order();
+  std::vector<double*> one{R.drho.data(), R.ax.data(), R.ay.data(),
+                           R.az.data(),   R.de.data(), R.signal.data()};
+  if (xsph)
+    for (double* f : {R.xsph_x.data(), R.xsph_y.data(), R.xsph_z.data()}) one.push_back(f);
+  const std::size_t width = one.size() + (strength ? 9 : 0);
+  // The particles of rank r's cells, in slot order: the layout of its share of the exchange.
+  auto for_each_particle = [&](std::size_t r, auto&& f) {
+    for (std::size_t k = g.cell_start[cell_bounds_[r]]; k < g.cell_start[cell_bounds_[r + 1]]; ++k)
+      if (order[k] < n) f(static_cast<std::size_t>(order[k]));
+  };
+  const auto ranks = static_cast<std::size_t>(terms_.comm.size());
+  std::vector<std::size_t> counts(ranks, 0);
+  for (std::size_t r = 0; r < ranks; ++r) for_each_particle(r, [&](std::size_t) { ++counts[r]; });
+  for (auto& c : counts) c *= width;
+  const auto me = static_cast<std::size_t>(terms_.comm.rank());
+  mine_.resize(counts[me]);
+  std::size_t q = 0;
+  for_each_particle(me, [&](std::size_t i) {
+    for (double* f : one) mine_[q++] = f[i];
+    if (strength)
+      for (int c = 0; c < 9; ++c) mine_[q++] = R.L[9 * i + static_cast<std::size_t>(c)];
+  });
+  std::size_t total = 0;
+  for (auto c : counts) total += c;
+  all_.resize(total);
+  terms_.comm.allgatherv(mine_, counts, all_);
+  q = 0;
+  for (std::size_t r = 0; r < ranks; ++r) {
+    if (r == me) {
+      q += counts[r];
+      continue;
+    }
+    for_each_particle(r, [&](std::size_t i) {
+      for (double* f : one) f[i] = all_[q++];
+      if (strength)
+        for (int c = 0; c < 9; ++c) R.L[9 * i + static_cast<std::size_t>(c)] = all_[q++];
+    });
+  }
+}
+
 template <bool Str, bool AS, bool XS, bool KC>
 void PairPass::gather(const CellList& C, std::size_t n, Rates& R) {
-  const std::size_t nc = C.occupied_cells();
+  const auto range = share(C, n);
+  const std::size_t first = range.first, last = range.second;
   const detail::PassContext ctx = context(C, n, R);
   const bool simd = detail::have_avx2();
 #pragma omp parallel num_threads(terms_.threads)
   {
     auto& nb = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(dynamic, 32)
-    for (std::size_t c = 0; c < nc; ++c) {
+    for (std::size_t c = first; c < last; ++c) {
       if (simd)
         detail::gather_cell_avx2<Str, AS, XS, KC>(ctx, c, nb);
       else
@@ -129,12 +190,14 @@ void PairPass::rates(const Particles& P, const PredictedState& Q, const Ghosts& 
     if (terms_.kernel_correction) {
       correct_kernel(Q, G, C, D, R, n);
       gather<true, AS, XS, true>(C, n, R);
+      exchange(C, n, true, XS, R);
       rows_cached_ = false;
       apply_correction(Q, R, n);
       return;
     }
   }
   gather<Str, AS, XS, false>(C, n, R);
+  exchange(C, n, Str, XS, R);
 }
 
 }  // namespace hvi::sim::sph

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "par/comm.hpp"
 #include "sim/models/viscosity.hpp"
 #include "sim/sph/cell_list.hpp"
 #include "sim/sph/fields.hpp"
@@ -38,6 +39,9 @@ struct PairTerms {
   double xsph_epsilon = 0.0;
   bool kernel_correction = false;  // strength models only
   int threads = 1;
+  // The ranks that share the gather (par/comm.hpp): each gathers a contiguous range of the
+  // occupied cells, balanced by their particle counts, and the rates are exchanged whole.
+  par::Comm comm;
 };
 
 class PairPass {
@@ -63,6 +67,10 @@ class PairPass {
                       Rates& R, std::size_t n);
   void apply_correction(const PredictedState& Q, Rates& R, std::size_t n);
   detail::PassContext context(const CellList& C, std::size_t n, Rates& R);
+  // This rank's cells [first, second) of the split of the occupied cells between the ranks.
+  std::pair<std::size_t, std::size_t> share(const CellList& C, std::size_t n);
+  // Every rank's rates of its cells' particles, to every rank (strength: L; xsph: xsph_*).
+  void exchange(const CellList& C, std::size_t n, bool strength, bool xsph, Rates& R);
 
   PairTerms terms_;
   double inv_w_dx_ = 0.0;
@@ -77,6 +85,8 @@ class PairPass {
   std::vector<std::uint8_t> row_count_;
   bool rows_cached_ = false;
   std::vector<detail::Scratch> scratch_;  // per thread, neighbour lists
+  std::vector<std::size_t> cell_bounds_;  // the ranks' cell ranges of the last split
+  std::vector<double> mine_, all_;        // exchange buffers
 };
 
 }  // namespace hvi::sim::sph

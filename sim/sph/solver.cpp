@@ -62,7 +62,7 @@ int thread_count(const SolverOptions& opt, std::size_t particles) {
                          : std::clamp(static_cast<int>(particles / 8000), 1, omp_get_max_threads());
 }
 
-PairTerms pair_terms(const Scene& sc, int threads) {
+PairTerms pair_terms(const Scene& sc, int threads, const par::Comm& comm) {
   PairTerms t;
   t.spacing = sc.resolution.sph_spacing_m;
   t.h = sc.resolution.smoothing_ratio * t.spacing;
@@ -72,6 +72,7 @@ PairTerms pair_terms(const Scene& sc, int threads) {
   t.xsph_epsilon = sc.physics.xsph_epsilon;
   t.kernel_correction = sc.physics.kernel_correction;
   t.threads = threads;
+  t.comm = comm;
   return t;
 }
 
@@ -88,7 +89,7 @@ class Solver::Impl {
         front_x(init.front_x),
         back_x(init.back_x),
         threads(thread_count(options, P.size())),
-        terms(pair_terms(sc, threads)),
+        terms(pair_terms(sc, threads, options.comm)),
         h(terms.h),
         cfl(sc.time.cfl),
         constitutive(sc, options.failure_response, threads, P),

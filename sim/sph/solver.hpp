@@ -42,6 +42,7 @@
 #include <vector>
 
 #include "core/archive.hpp"
+#include "par/comm.hpp"
 #include "sim/models/failure.hpp"
 #include "sim/scene.hpp"
 
@@ -79,6 +80,9 @@ struct SolverOptions {
   // principal direction (Autodyn's directional failure). A scene without
   // strength always has bulk failure. docs/sph-accuracy.md compares them.
   models::FailureResponse failure_response = models::FailureResponse::bulk;
+  // The ranks that share the pair pass (par/comm.hpp); every rank holds every particle and
+  // the results are those of one rank, bit for bit.
+  par::Comm comm;
 };
 
 struct EnergyBudget {

@@ -62,6 +62,12 @@ inline int interrupt_when(std::vector<std::string> args, const fs::path& ready) 
   return WEXITSTATUS(status);
 }
 
+// A file's bytes (empty when it cannot be read).
+inline std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 inline std::string data(const std::string& rel) {
   return std::string(HVI_DATA_DIR) + "/" + rel;
 }

@@ -18,11 +18,6 @@
 namespace hvi::test {
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 nlohmann::json comparable(const fs::path& dir) {
   return summary_without_timing(nlohmann::json::parse(slurp(dir / "summary.json")));
 }

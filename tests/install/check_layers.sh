@@ -27,13 +27,14 @@ expect() {  # expect yes|no LIBRARIES... -- HEADER
     echo "ok: #include \"$header\" seeing [$libs] compiles: $got"
   fi
 }
-sph_deps=(sph sim_models sim_scene core)
+sph_deps=(sph sim_models sim_scene par core)
 expect yes "${sph_deps[@]}" -- sim/sph/cell_list.hpp
 expect no "${sph_deps[@]}" -- sim/tie/coupled.hpp
 expect no "${sph_deps[@]}" -- sim/fe/solver.hpp
 expect no "${sph_deps[@]}" -- sim/simulate.hpp
-expect yes fe sim_scene core -- sim/fe/grid.hpp
-expect no fe sim_scene core -- sim/sph/solver.hpp
+expect yes fe sim_scene par core -- sim/fe/grid.hpp
+expect no sph sim_models sim_scene core -- sim/sph/solver.hpp
+expect no fe sim_scene par core -- sim/sph/solver.hpp
 expect yes sim_scene core -- sim/scene_validate.hpp
 expect no sim_scene core -- sim/sph/pair_pass.hpp
 expect yes core -- core/material.hpp

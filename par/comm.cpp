@@ -1,0 +1,186 @@
+#include "par/comm.hpp"
+
+#include <cstdlib>
+#include <stdexcept>
+
+#ifdef HVI_WITH_MPI
+#include <mpi.h>
+#endif
+
+namespace hvi::par {
+namespace {
+
+[[noreturn]] void no_mpi() {
+  throw std::logic_error("par::Comm: a collective over several ranks in a build without MPI");
+}
+
+#ifdef HVI_WITH_MPI
+bool launched_by_mpirun() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+// MPI counts are int: a share beyond 2^31 values is refused rather than truncated.
+int as_count(std::size_t n) {
+  if (n > static_cast<std::size_t>(2147483647))
+    throw std::length_error("par::Comm: more than 2^31 values in one exchange");
+  return static_cast<int>(n);
+}
+#endif
+
+}  // namespace
+
+void Comm::allgatherv(std::span<const double> mine, std::span<const std::size_t> counts,
+                      std::span<double> all) const {
+  if (counts.size() != static_cast<std::size_t>(size_) ||
+      counts[static_cast<std::size_t>(rank_)] != mine.size())
+    throw std::invalid_argument("par::Comm::allgatherv: counts do not match the ranks");
+  std::size_t total = 0;
+  for (std::size_t c : counts) total += c;
+  if (total != all.size()) throw std::invalid_argument("par::Comm::allgatherv: wrong output size");
+  if (size_ == 1) {
+    std::copy(mine.begin(), mine.end(), all.begin());
+    return;
+  }
+#ifdef HVI_WITH_MPI
+  std::vector<int> n(counts.size()), at(counts.size());
+  std::size_t offset = 0;
+  for (std::size_t r = 0; r < counts.size(); ++r) {
+    n[r] = as_count(counts[r]);
+    at[r] = as_count(offset);
+    offset += counts[r];
+  }
+  MPI_Allgatherv(mine.data(), n[static_cast<std::size_t>(rank_)], MPI_DOUBLE, all.data(), n.data(),
+                 at.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+#else
+  no_mpi();
+#endif
+}
+
+void Comm::send(int to, std::span<const double> values, int tag) const {
+#ifdef HVI_WITH_MPI
+  if (mpi_) {
+    MPI_Send(values.data(), as_count(values.size()), MPI_DOUBLE, to, tag, MPI_COMM_WORLD);
+    return;
+  }
+#endif
+  (void)to, (void)values, (void)tag;
+  no_mpi();
+}
+
+void Comm::receive(int from, std::span<double> values, int tag) const {
+#ifdef HVI_WITH_MPI
+  if (mpi_) {
+    MPI_Recv(values.data(), as_count(values.size()), MPI_DOUBLE, from, tag, MPI_COMM_WORLD,
+             MPI_STATUS_IGNORE);
+    return;
+  }
+#endif
+  (void)from, (void)values, (void)tag;
+  no_mpi();
+}
+
+unsigned Comm::bit_or(unsigned flags) const {
+  if (size_ == 1) return flags;
+  unsigned all = 0;
+#ifdef HVI_WITH_MPI
+  MPI_Allreduce(&flags, &all, 1, MPI_UNSIGNED, MPI_BOR, MPI_COMM_WORLD);
+#else
+  no_mpi();
+#endif
+  return all;
+}
+
+double Comm::sum(double value) const {
+  if (size_ == 1) return value;
+  double all = 0.0;
+#ifdef HVI_WITH_MPI
+  MPI_Allreduce(&value, &all, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+#else
+  no_mpi();
+#endif
+  return all;
+}
+
+double Comm::max(double value) const {
+  if (size_ == 1) return value;
+  double all = 0.0;
+#ifdef HVI_WITH_MPI
+  MPI_Allreduce(&value, &all, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+#else
+  no_mpi();
+#endif
+  return all;
+}
+
+void Comm::broadcast(std::span<double> values) const {
+  if (size_ == 1) return;
+#ifdef HVI_WITH_MPI
+  MPI_Bcast(values.data(), as_count(values.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+#else
+  no_mpi();
+#endif
+}
+
+void Comm::barrier() const {
+  if (size_ == 1) return;
+#ifdef HVI_WITH_MPI
+  MPI_Barrier(MPI_COMM_WORLD);
+#endif
+}
+
+void Comm::abort(int code) const {
+#ifdef HVI_WITH_MPI
+  if (mpi_) MPI_Abort(MPI_COMM_WORLD, code);
+#endif
+  std::exit(code);
+}
+
+Session::Session(int& argc, char**& argv) {
+#ifdef HVI_WITH_MPI
+  if (!launched_by_mpirun()) return;
+  int provided = 0;
+  // Threads (OpenMP) run between the collectives, which only the main thread calls.
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+  world_.mpi_ = true;
+  MPI_Comm_rank(MPI_COMM_WORLD, &world_.rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &world_.size_);
+#else
+  (void)argc, (void)argv;
+#endif
+}
+
+Session::~Session() {
+#ifdef HVI_WITH_MPI
+  if (world_.mpi_) MPI_Finalize();
+#endif
+}
+
+bool Session::available() {
+#ifdef HVI_WITH_MPI
+  return true;
+#else
+  return false;
+#endif
+}
+
+std::vector<std::size_t> split_by_weight(std::span<const double> weights, int parts) {
+  if (parts < 1) throw std::invalid_argument("split_by_weight: parts must be >= 1");
+  const auto p = static_cast<std::size_t>(parts);
+  std::vector<std::size_t> bounds(p + 1, weights.size());
+  bounds[0] = 0;
+  double total = 0.0;
+  for (double w : weights) total += w;
+  // Range r ends where the running sum first reaches (r + 1) / parts of the total.
+  double running = 0.0;
+  std::size_t r = 1;
+  for (std::size_t i = 0; i < weights.size() && r < p; ++i) {
+    running += weights[i];
+    while (r < p && running >= total * static_cast<double>(r) / static_cast<double>(p))
+      bounds[r++] = i + 1;
+  }
+  return bounds;
+}
+
+}  // namespace hvi::par

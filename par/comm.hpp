@@ -1,0 +1,76 @@
+#pragma once
+// The processes of one run and the few collective operations the solvers need.
+//
+// Why replicated data: every rank holds the whole model and advances it the same way; the
+// costly passes (the SPH pair gather, the FE element forces) are split between the ranks,
+// each computes its share, and the shares are exchanged whole. A value is therefore computed
+// by exactly one rank, with exactly the operations, operands and order of a one-rank run, and
+// copied to the others: results are bit for bit those of one rank on any rank count, and every
+// rank can sample gauges, write checkpoints or measure the hole without a gather (rank 0
+// writes). The price is memory (the whole model per rank) and exchange volume (docs/mpi.md
+// models it).
+//
+// Contract: Comm is cheap to copy; a default Comm is one rank and needs no MPI. Comm::world()
+// is the MPI world when a Session started MPI, else one rank. Every collective must be called
+// by every rank in the same order (MPI's rule); a rank that fails calls abort().
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace hvi::par {
+
+class Comm {
+ public:
+  Comm() = default;  // one rank
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  bool serial() const { return size_ == 1; }
+
+  // all = the ranks' `mine` concatenated in rank order; counts[r] values come from rank r
+  // (counts has size() entries, mine has counts[rank()] values, all their sum).
+  void allgatherv(std::span<const double> mine, std::span<const std::size_t> counts,
+                  std::span<double> all) const;
+  // Point to point, for the exchanges between two neighbouring shares.
+  void send(int to, std::span<const double> values, int tag) const;
+  void receive(int from, std::span<double> values, int tag) const;
+  // Bitwise OR of the ranks' flags (a stop request, a checkpoint due).
+  unsigned bit_or(unsigned flags) const;
+  double sum(double value) const;
+  double max(double value) const;
+  // Every rank: rank 0's bytes.
+  void broadcast(std::span<double> values) const;
+  void barrier() const;
+  // Ends every rank of the run with this exit code (a rank that cannot go on while the
+  // others wait for it in a collective).
+  [[noreturn]] void abort(int code) const;
+
+ private:
+  friend class Session;
+  int rank_ = 0, size_ = 1;
+  bool mpi_ = false;
+};
+
+// Starts MPI when the process was launched by mpirun (Open MPI's or PMIx's environment),
+// and only then: the same binary runs serially without it, and its tests and fuzzers never
+// touch MPI. Finalises MPI when destroyed. One per process (main owns it).
+class Session {
+ public:
+  Session(int& argc, char**& argv);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+  Comm world() const { return world_; }
+  // Whether this build links MPI (HVI_WITH_MPI) at all.
+  static bool available();
+
+ private:
+  Comm world_;
+};
+
+// Splits `weights` (one per item, in their fixed order) into `parts` contiguous ranges of
+// nearly equal weight: range r is [bounds[r], bounds[r + 1]). Deterministic, so every rank
+// computes the same split from the same weights.
+std::vector<std::size_t> split_by_weight(std::span<const double> weights, int parts);
+
+}  // namespace hvi::par

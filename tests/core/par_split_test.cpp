@@ -1,0 +1,66 @@
+// par::split_by_weight, the split every rank computes alike (par/comm.hpp), and the one-rank
+// Comm that serial runs use.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "par/comm.hpp"
+
+namespace hvi::par {
+namespace {
+
+TEST(ParSplit, EqualWeightsSplitEvenly) {
+  const std::vector<double> w(12, 1.0);
+  EXPECT_EQ(split_by_weight(w, 3), (std::vector<std::size_t>{0, 4, 8, 12}));
+  EXPECT_EQ(split_by_weight(w, 1), (std::vector<std::size_t>{0, 12}));
+}
+
+TEST(ParSplit, HeavyItemsGetFewerNeighbours) {
+  // A heavy half (weight 3) and a light half (weight 1): total 16, the cut at 8.
+  const std::vector<double> w{3, 3, 3, 3, 1, 1, 1, 1};
+  const auto b = split_by_weight(w, 2);
+  ASSERT_EQ(b.size(), 3u);
+  EXPECT_EQ(b[1], 3u);  // 9 of 16 on the first rank: the first prefix that reaches half
+  EXPECT_EQ(b[2], 8u);
+}
+
+TEST(ParSplit, RangesCoverEveryItemOnceAndAreOrdered) {
+  std::vector<double> w;
+  for (int i = 0; i < 101; ++i) w.push_back(1.0 + (i % 7));
+  for (int parts : {1, 2, 3, 5, 8}) {
+    const auto b = split_by_weight(w, parts);
+    ASSERT_EQ(b.size(), static_cast<std::size_t>(parts) + 1);
+    EXPECT_EQ(b.front(), 0u);
+    EXPECT_EQ(b.back(), w.size());
+    for (std::size_t r = 0; r + 1 < b.size(); ++r) EXPECT_LE(b[r], b[r + 1]);
+    // Balanced within one item's weight (at most 7) of the mean share.
+    const double mean = [&] {
+      double t = 0;
+      for (double x : w) t += x;
+      return t / parts;
+    }();
+    for (std::size_t r = 0; r + 1 < b.size(); ++r) {
+      double share = 0;
+      for (std::size_t i = b[r]; i < b[r + 1]; ++i) share += w[i];
+      EXPECT_NEAR(share, mean, 7.0) << parts << " parts, range " << r;
+    }
+  }
+  EXPECT_THROW(split_by_weight(w, 0), std::invalid_argument);
+}
+
+TEST(ParComm, OneRankCopiesAndReducesToItself) {
+  const Comm one;
+  EXPECT_TRUE(one.serial());
+  const std::vector<double> mine{1.5, -2.0, 3.25};
+  std::vector<double> all(3);
+  const std::vector<std::size_t> counts{3};
+  one.allgatherv(mine, counts, all);
+  EXPECT_EQ(all, mine);
+  EXPECT_EQ(one.bit_or(5u), 5u);
+  EXPECT_EQ(one.sum(2.5), 2.5);
+  const std::vector<std::size_t> wrong{2};
+  EXPECT_THROW(one.allgatherv(mine, wrong, all), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hvi::par

@@ -1,0 +1,106 @@
+// `mpirun -np N hvi ...`: the same outputs, bit for bit, on 1, 2 and 3 ranks (par/comm.hpp,
+// docs/mpi.md). The scene is the default one, coarse enough for seconds a run: gauges.h5,
+// traces.csv, the snapshots and the location are compared byte for byte, summary.json but for
+// its timing and "ranks". A checkpoint written on one rank count continues on another.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/e2e/cli_support.hpp"
+#include "tests/summary_without_timing.hpp"
+
+namespace hvi::test {
+namespace {
+
+nlohmann::json comparable_across_ranks(const fs::path& dir) {
+  auto j = summary_without_timing(nlohmann::json::parse(slurp(dir / "summary.json")));
+  j.erase("ranks");
+  return j;
+}
+
+class MpiCli : public Cli {
+ protected:
+  void SetUp() override {
+#ifndef HVI_MPIEXEC
+    GTEST_SKIP() << "this build has no MPI (HVI_MPI=OFF or libopenmpi-dev missing)";
+#endif
+    Cli::SetUp();
+    // Open MPI refuses root (CI's containers) unless told twice.
+    ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+    ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  }
+  // hvi under mpirun on `ranks` processes (one core each or fewer: --oversubscribe).
+  Result mpirun(int ranks, const std::string& args) {
+#ifdef HVI_MPIEXEC
+    const fs::path err = dir_ / "mpirun.err";
+    const std::string cmd = std::string(HVI_MPIEXEC) + " -np " + std::to_string(ranks) +
+                            " --oversubscribe " + HVI_EXE + " " + args + " >/dev/null 2>" +
+                            err.string();
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err)};
+#else
+    (void)ranks, (void)args;
+    return {};
+#endif
+  }
+  const std::string scene_ = data("scenes/default.toml");
+  const std::string sets_ =
+      " --set resolution.sph_spacing_m=0.8e-3 --set resolution.fe_size_m=2e-3"
+      " --set time.end_s=20e-6 --set time.snapshot_interval_s=5e-6 --threads 1 --no-scalograms"
+      " --quiet";
+};
+
+void expect_same_outputs(const fs::path& a, const fs::path& b) {
+  // location.json carries its timing and command line; summary.json holds the location too.
+  for (const char* f : {"gauges.h5", "traces.csv", "arrivals.csv", "snapshots/particles_00002.h5",
+                        "snapshots/plate_00002.h5"})
+    EXPECT_EQ(slurp(a / f), slurp(b / f)) << f << " differs between " << a << " and " << b;
+  EXPECT_EQ(comparable_across_ranks(a), comparable_across_ranks(b));
+}
+
+TEST_F(MpiCli, RunIsBitIdenticalOnOneTwoAndThreeRanks) {
+  const fs::path one = dir_ / "one", two = dir_ / "two", three = dir_ / "three";
+  ASSERT_EQ(run("run " + scene_ + sets_ + " --out " + one.string()).code, 0);
+  Result r = mpirun(2, "run " + scene_ + sets_ + " --out " + two.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = mpirun(3, "run " + scene_ + sets_ + " --out " + three.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  expect_same_outputs(one, two);
+  expect_same_outputs(one, three);
+  const auto s2 = nlohmann::json::parse(slurp(two / "summary.json"));
+  EXPECT_EQ(s2["ranks"], 2);
+  EXPECT_EQ(s2["threads"], 1);
+  EXPECT_EQ(nlohmann::json::parse(slurp(three / "summary.json"))["ranks"], 3);
+  // Rank 0 alone writes: nothing else appears beside the outputs.
+  EXPECT_FALSE(fs::exists(two / "checkpoint.h5"));
+}
+
+TEST_F(MpiCli, CheckpointOfOneRankContinuesOnTwo) {
+  const fs::path whole = dir_ / "whole", parts = dir_ / "parts";
+  ASSERT_EQ(run("run " + scene_ + sets_ + " --out " + whole.string()).code, 0);
+  std::vector<std::string> args{HVI_EXE, "run", scene_};
+  std::istringstream words(sets_);
+  for (std::string w; words >> w;) args.push_back(w);
+  args.insert(args.end(), {"--out", parts.string()});
+  ASSERT_EQ(interrupt_when(args, parts / "snapshots" / "particles_00001.h5"), 130);
+  const Result r = mpirun(2, "run " + scene_ + sets_ + " --out " + parts.string() + " --restart " +
+                                 (parts / "checkpoint.h5").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(whole / "gauges.h5"), slurp(parts / "gauges.h5"));
+  EXPECT_EQ(slurp(whole / "arrivals.csv"), slurp(parts / "arrivals.csv"));
+  EXPECT_EQ(comparable_across_ranks(whole), comparable_across_ranks(parts));
+}
+
+TEST_F(MpiCli, BadInputIsExitTwoOnEveryRank) {
+  const Result r = mpirun(2, "simulate " + scene_ + " --set projectile.velocity_m_s=-1 --out " +
+                                 (dir_ / "bad").string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("projectile.velocity_m_s"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad" / "summary.json"));
+}
+
+}  // namespace
+}  // namespace hvi::test
