@@ -3,7 +3,8 @@
 # default tests, then an ASan+UBSan build of the libraries and their tests (no
 # command, end-to-end tests, benchmarks or heavy studies: -DHVI_APPS=OFF
 # -DHVI_BENCH=OFF -DHVI_HEAVY_TESTS=OFF), which keeps CI within its budget on a
-# slow 2-core machine; the end-to-end tests run in the release tree. Last, every
+# slow 2-core machine; the end-to-end tests run in the release tree, and so do the MPI ones
+# (tests/e2e/mpi_cli_test.cpp under mpirun: the sanitizer build links no MPI, -DHVI_MPI=OFF). Last, every
 # reader is fuzzed with libFuzzer for ${HVI_FUZZ_SECONDS:-6} s (scripts/fuzz.sh). Heavy studies
 # (ctest label "heavy") are left out; run them with: ctest --test-dir build/release -L heavy
 # Each phase prints its wall time; compiles go through ccache.
@@ -18,7 +19,7 @@ ctest --test-dir build/release -LE heavy --output-on-failure -j2 --timeout 900
 phase "release tests"
 if [ "${HVI_SKIP_SANITIZE:-0}" != 1 ]; then
   cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHVI_WERROR=ON \
-    -DHVI_SANITIZE=ON -DHVI_APPS=OFF -DHVI_BENCH=OFF -DHVI_HEAVY_TESTS=OFF -DHVI_UNITY=ON \
+    -DHVI_SANITIZE=ON -DHVI_APPS=OFF -DHVI_BENCH=OFF -DHVI_HEAVY_TESTS=OFF -DHVI_UNITY=ON -DHVI_MPI=OFF \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
     -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >/dev/null
   cmake --build build/sanitize -j"$(nproc --all)"
