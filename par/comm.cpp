@@ -4,6 +4,9 @@
 #include <stdexcept>
 
 #ifdef HVI_WITH_MPI
+// The C API only: no C++ bindings (deprecated, and a library more to link).
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
 #include <mpi.h>
 #endif
 
@@ -87,6 +90,7 @@ unsigned Comm::bit_or(unsigned flags) const {
 #ifdef HVI_WITH_MPI
   MPI_Allreduce(&flags, &all, 1, MPI_UNSIGNED, MPI_BOR, MPI_COMM_WORLD);
 #else
+  (void)all;
   no_mpi();
 #endif
   return all;
@@ -119,6 +123,7 @@ void Comm::broadcast(std::span<double> values) const {
 #ifdef HVI_WITH_MPI
   MPI_Bcast(values.data(), as_count(values.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD);
 #else
+  (void)values;
   no_mpi();
 #endif
 }

@@ -11,11 +11,13 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
+#include <string_view>
 #include <thread>
 
 #include <fmt/core.h>
@@ -116,6 +118,53 @@ std::optional<std::pair<double, double>> resumable(const fs::path& dir, const Va
   return std::nullopt;
 }
 
+// The environment less MPI's: a child launched from a rank of an mpirun job would take the
+// rank's place in it (par::Session starts MPI when it sees these variables).
+std::vector<char*> child_environment() {
+  std::vector<char*> env;
+  for (char** e = environ; *e; ++e) {
+    const std::string_view v(*e);
+    if (v.starts_with("OMPI_") || v.starts_with("PMIX_") || v.starts_with("PMI_")) continue;
+    env.push_back(*e);
+  }
+  env.push_back(nullptr);
+  return env;
+}
+
+// The ranks' shares: the variants by estimated work, largest first, each to the rank with the
+// least work so far (ties: the lowest rank). Every rank computes the same deal.
+std::vector<int> deal(const std::vector<std::size_t>& todo, const std::vector<double>& weight,
+                      int ranks) {
+  std::vector<std::size_t> order(todo.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return weight[todo[a]] > weight[todo[b]]; });
+  std::vector<double> load(static_cast<std::size_t>(ranks), 0.0);
+  std::vector<int> owner(todo.size(), 0);
+  for (std::size_t k : order) {
+    const auto r =
+        static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
+    owner[k] = static_cast<int>(r);
+    load[r] += weight[todo[k]];
+  }
+  return owner;
+}
+
+// A variant another rank ran: its row from its run directory (done, or the status its
+// variant.json records).
+Row row_from_disk(const fs::path& dir, Row row) {
+  if (auto done = read_variant(dir)) {
+    done->settings = row.settings;
+    return *done;
+  }
+  if (const auto marker = read_json(dir / "variant.json"); marker && marker->is_object()) {
+    row.status = marker->value("status", row.status);
+    row.cpu_s = marker->value("cpu_s", 0.0);
+    row.wall_s = marker->value("wall_s", 0.0);
+  }
+  return row;
+}
+
 pid_t spawn(const Options& o, const Variant& v, const fs::path& dir, int threads, bool resume) {
   std::vector<std::string> args{o.exe.string(), o.simulate_only ? "simulate" : "run",
                                 o.scene.string()};
@@ -143,7 +192,8 @@ pid_t spawn(const Options& o, const Variant& v, const fs::path& dir, int threads
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
   posix_spawnattr_setpgroup(&attr, 0);
   pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &fa, &attr, argv.data(), environ);
+  std::vector<char*> env = child_environment();
+  const int rc = posix_spawn(&pid, argv[0], &fa, &attr, argv.data(), env.data());
   posix_spawn_file_actions_destroy(&fa);
   posix_spawnattr_destroy(&attr);
   if (rc != 0)
@@ -255,8 +305,13 @@ Summary run_study(const Options& o) {
     const sim::WorkEstimate w = sim::estimate_work(scene);
     weight.push_back(w.particle_steps() / 3.3e5 + w.element_steps() / 5.9e6 + 1.0);
   }
-  io::ensure_directory(o.out);
-  io::ensure_directory(o.out / "runs");
+  const par::Comm& comm = o.comm;
+  const bool lead = comm.rank() == 0;
+  if (lead) {
+    io::ensure_directory(o.out);
+    io::ensure_directory(o.out / "runs");
+  }
+  comm.barrier();
 
   Summary sum;
   for (const auto& v : variants) {
@@ -276,14 +331,26 @@ Summary run_study(const Options& o) {
     sum.rows.push_back(std::move(r));
   }
   const std::string table = (o.out / "study.csv").string();
-  write_table(table, sum.rows, o.varies, metric);
+  if (lead) write_table(table, sum.rows, o.varies, metric);
 
+  // The ranks on this machine share its cores.
+  int local_ranks = 1;
+  if (const char* n = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE"); n && !comm.serial())
+    local_ranks = std::max(1, std::atoi(n));
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int jobs = std::max(1, o.jobs);
-  const int threads = o.threads > 0 ? o.threads : std::max(1, cores / jobs);
+  const int threads = o.threads > 0 ? o.threads : std::max(1, cores / (jobs * local_ranks));
   std::vector<std::size_t> queue;
   for (std::size_t i = 0; i < sum.rows.size(); ++i)
     if (!sum.rows[i].done()) queue.push_back(i);
+  std::vector<std::size_t> others;  // the variants other ranks run
+  if (!comm.serial()) {
+    const auto owner = deal(queue, weight, comm.size());
+    std::vector<std::size_t> mine;
+    for (std::size_t k = 0; k < queue.size(); ++k)
+      (owner[k] == comm.rank() ? mine : others).push_back(queue[k]);
+    queue = std::move(mine);
+  }
   const std::size_t todo = queue.size();
   double work_total = 0.0, work_done = 0.0;
   for (std::size_t i : queue) work_total += weight[i];
@@ -346,9 +413,19 @@ Summary run_study(const Options& o) {
     write_marker(dir, row);
     ++finished;
     work_done += weight[c_row];
-    write_table(table, sum.rows, o.varies, metric);
+    if (lead) write_table(table, sum.rows, o.varies, metric);
   }
   progress.finish();
+  if (!comm.serial()) {
+    // Every rank's variants are on disk once all are past here.
+    comm.barrier();
+    for (std::size_t i : others)
+      sum.rows[i] = row_from_disk(o.out / "runs" / sum.rows[i].id, sum.rows[i]);
+    sum.ran = static_cast<std::size_t>(comm.sum(static_cast<double>(sum.ran)));
+    sum.failed = static_cast<std::size_t>(comm.sum(static_cast<double>(sum.failed)));
+    sum.interrupted = comm.bit_or(stopping ? 1u : 0u) != 0u;
+    stopping = sum.interrupted;
+  }
   for (auto& r : sum.rows)
     if (r.status == "running") r.status = "interrupted";
   sum.interrupted = stopping;
@@ -359,8 +436,10 @@ Summary run_study(const Options& o) {
     if (const auto d = deviation(sum.rows, i, metric, sum.convergence); d && sum.rows[i].done())
       cpu.push_back(sum.rows[i].cpu_s), value.push_back(*d), index.push_back(i);
   for (std::size_t k : pareto_front(cpu, value)) sum.pareto.push_back(index[k]);
-  write_table(table, sum.rows, o.varies, metric);
-  write_report(o.out, sum, metric);
+  if (lead) {
+    write_table(table, sum.rows, o.varies, metric);
+    write_report(o.out, sum, metric);
+  }
   return sum;
 }
 

@@ -17,12 +17,18 @@
 // status. At the end OUT/study.png (study/plot.hpp) and OUT/study.json (the convergence fit and
 // the Pareto front) are written. When *stop becomes true the running children get SIGINT, the
 // finished rows are written, and `interrupted` is set.
+// Under mpirun (Options::comm of several ranks) the ranks share the variants: each runs its
+// share (--jobs at a time), dealt largest first by estimated work to the least loaded rank, and
+// rank 0 writes study.csv as its own variants finish and, once every rank is done, the whole
+// table, study.json and study.png from the run directories. The children never see the MPI
+// environment (they are serial runs of their own).
 #include <atomic>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "par/comm.hpp"
 #include "study/analysis.hpp"
 #include "study/grid.hpp"
 
@@ -41,6 +47,7 @@ struct Options {
   bool force = false;
   bool progress = true;
   const std::atomic<bool>* stop = nullptr;
+  par::Comm comm;  // the ranks that share the variants (one: this process runs them all)
 };
 
 struct Summary {

@@ -97,7 +97,7 @@ int run_plan(const StudyArgs& a) {
   return 0;
 }
 
-int run_grid(const StudyArgs& a) {
+int run_grid(const StudyArgs& a, const par::Comm& comm) {
   study::Options o;
   o.scene = a.scene;
   o.overrides = a.overrides;
@@ -112,7 +112,13 @@ int run_grid(const StudyArgs& a) {
   o.progress = !a.quiet;
   sim::InterruptGuard interrupt;
   o.stop = interrupt.flag();
+  o.comm = comm;
+  o.progress = o.progress && comm.rank() == 0;
   const study::Summary s = study::run_study(o);
+  // Under mpirun rank 0 reports for all.
+  if (comm.rank() != 0)
+    return s.interrupted ? (interrupt.requested() ? interrupt.exit_code() : 130)
+                         : (s.failed > 0 ? 1 : 0);
   fmt::print("{} variant{}: {} run, {} reused, {} failed{}\n", s.rows.size(),
              s.rows.size() == 1 ? "" : "s", s.ran, s.reused, s.failed,
              s.interrupted ? ", interrupted" : "");
@@ -135,7 +141,7 @@ int run_grid(const StudyArgs& a) {
 
 }  // namespace
 
-Runner add_study(CLI::App& app) {
+Runner add_study(CLI::App& app, par::Comm comm) {
   auto a = std::make_shared<StudyArgs>();
   CLI::App* cmd = app.add_subcommand(
       "study",
@@ -164,7 +170,7 @@ Runner add_study(CLI::App& app) {
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_flag("--force", a->force,
                 "run variants beyond the work bounds (" + sim::describe({}) + ")");
-  return [a] {
+  return [a, comm] {
     const bool plan = !a->plan_scene.empty();
     if (plan == !a->scene.empty())
       throw InputError("hvi study", "give either SCENE (a study) or --plan SCENE (a plan)");
@@ -176,7 +182,9 @@ Runner add_study(CLI::App& app) {
       a->out =
           (std::filesystem::path("out") / ("study-" + std::filesystem::path(scene).stem().string()))
               .string();
-    return plan ? run_plan(*a) : run_grid(*a);
+    // A plan is one process's arithmetic: under mpirun, rank 0 makes it.
+    if (plan) return comm.rank() == 0 ? run_plan(*a) : 0;
+    return run_grid(*a, comm);
   };
 }
 

@@ -22,6 +22,7 @@ Runner add_run(CLI::App& app, par::Comm comm);
 Runner add_convert(CLI::App& app);
 Runner add_events(CLI::App& app);
 Runner add_materials(CLI::App& app);
-Runner add_study(CLI::App& app);
+// Under mpirun the ranks share the variants (study/study.hpp).
+Runner add_study(CLI::App& app, par::Comm comm);
 
 }  // namespace hvi::app

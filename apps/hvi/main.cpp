@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
   add(hvi::app::add_convert);
   add(hvi::app::add_events);
   add(hvi::app::add_materials);
-  add(hvi::app::add_study);
+  add([&](CLI::App& a) { return hvi::app::add_study(a, world); });
   // User materials, beside the built-in ones: `hvi --materials DIR ...` or
   // `hvi <command> ... --materials DIR` (fallthrough), repeatable.
   std::vector<std::string> material_dirs;

@@ -6,6 +6,8 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -92,6 +94,42 @@ TEST_F(MpiCli, CheckpointOfOneRankContinuesOnTwo) {
   EXPECT_EQ(slurp(whole / "gauges.h5"), slurp(parts / "gauges.h5"));
   EXPECT_EQ(slurp(whole / "arrivals.csv"), slurp(parts / "arrivals.csv"));
   EXPECT_EQ(comparable_across_ranks(whole), comparable_across_ranks(parts));
+}
+
+// study.csv less its cpu_s and wall_s columns (the 7th and 8th here), row by row.
+std::vector<std::string> study_rows_without_timing(const fs::path& csv) {
+  std::vector<std::string> rows;
+  std::istringstream in(slurp(csv));
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream fields(line);
+    for (std::string c; std::getline(fields, c, ',');) cells.push_back(c);
+    std::string kept;
+    for (std::size_t k = 0; k < cells.size(); ++k)
+      if (k != 6 && k != 7) kept += cells[k] + ",";
+    rows.push_back(kept);
+  }
+  return rows;
+}
+
+TEST_F(MpiCli, StudySharesItsVariantsBetweenTheRanks) {
+  const std::string grid = "study " + scene_ +
+                           " --set time.end_s=1e-6 --simulate-only --metric energy_error"
+                           " --vary resolution.sph_spacing_m=0.8e-3,0.4e-3"
+                           " --vary resolution.fe_size_m=2e-3 --threads 1 --quiet --out ";
+  const fs::path one = dir_ / "one", two = dir_ / "two";
+  ASSERT_EQ(run(grid + one.string()).code, 0);
+  const Result r = mpirun(2, grid + two.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = study_rows_without_timing(two / "study.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows, study_rows_without_timing(one / "study.csv"));
+  EXPECT_NE(rows[1].find(",done,"), std::string::npos) << rows[1];
+  EXPECT_NE(rows[2].find(",done,"), std::string::npos) << rows[2];
+  EXPECT_TRUE(fs::exists(two / "study.png"));
+  // Each variant ran as a serial child: its summary says one rank.
+  for (const char* v : {"v000", "v001"})
+    EXPECT_EQ(nlohmann::json::parse(slurp(two / "runs" / v / "summary.json"))["ranks"], 1) << v;
 }
 
 TEST_F(MpiCli, BadInputIsExitTwoOnEveryRank) {
