@@ -41,6 +41,7 @@ struct Solver::Impl {
   // a grid of fewer columns than ranks: every rank computes all).
   std::vector<std::size_t> columns;
   std::vector<double> row_buffer, mine, all;  // exchange buffers
+  std::vector<double> block_sums;             // the update's energy sums per block of nodes
   // The modelled part of the plate in-plane (from a symmetry plane, if any).
   double ylo = 0, yhi = 0, zlo = 0, zhi = 0;
   MirrorPlanes mirrors;   // y: a symmetry plane at y_m (also for strip_y), z likewise

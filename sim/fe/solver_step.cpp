@@ -194,7 +194,7 @@ void Solver::Impl::update(double dt, const std::vector<NodalForce>& ext) {
       v_ext[3 * q + static_cast<std::size_t>(d)] = v[d][e.node];
     }
   }
-  double se = 0.0, ke = 0.0, diss = 0.0, w_step = 0.0, w_ahead = 0.0;
+  double w_step = 0.0, w_ahead = 0.0;
   const std::size_t N = n_nodes;
   double* __restrict ux = u[0].data();
   double* __restrict uy = u[1].data();
@@ -210,31 +210,45 @@ void Solver::Impl::update(double dt, const std::vector<NodalForce>& ext) {
   const double* __restrict iz = im[2].data();
   const double* __restrict ms = mass.data();
   const double* __restrict cd = Damped ? damp.data() : nullptr;
-#pragma omp parallel for simd reduction(+ : se, ke, diss) schedule(static) num_threads(threads)
-  for (std::size_t n = 0; n < N; ++n) {
-    se += ux[n] * fx[n] + uy[n] * fy[n] + uz[n] * fz[n];
-    const double ox = vx[n], oy = vy[n], oz = vz[n];
-    double nx, ny, nz;
-    if constexpr (Damped) {
-      const double c = cd[n], p = 1.0 - 0.5 * h * c, q = 1.0 / (1.0 + 0.5 * h * c);
-      nx = (p * ox - h * fx[n] * ix[n]) * q;
-      ny = (p * oy - h * fy[n] * iy[n]) * q;
-      nz = (p * oz - h * fz[n] * iz[n]) * q;
-      const double va = 0.5 * (ox + nx), vb = 0.5 * (oy + ny), vc = 0.5 * (oz + nz);
-      diss += h * c * ms[n] * (va * va + vb * vb + vc * vc);
-    } else {
-      nx = ox - h * fx[n] * ix[n];
-      ny = oy - h * fy[n] * iy[n];
-      nz = oz - h * fz[n] * iz[n];
+  // The energy sums in fixed blocks of nodes, each block in one order, the blocks in index
+  // order: the same bits on any thread count (and so on any rank count, docs/mpi.md).
+  constexpr std::size_t kBlock = 4096;
+  const std::size_t node_blocks = (N + kBlock - 1) / kBlock;
+  block_sums.resize(3 * node_blocks);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t b = 0; b < node_blocks; ++b) {
+    const std::size_t n0 = b * kBlock, n1 = std::min(N, n0 + kBlock);
+    double se = 0.0, ke = 0.0, diss = 0.0;
+#pragma omp simd reduction(+ : se, ke, diss)
+    for (std::size_t n = n0; n < n1; ++n) {
+      se += ux[n] * fx[n] + uy[n] * fy[n] + uz[n] * fz[n];
+      const double ox = vx[n], oy = vy[n], oz = vz[n];
+      double nx, ny, nz;
+      if constexpr (Damped) {
+        const double c = cd[n], p = 1.0 - 0.5 * h * c, q = 1.0 / (1.0 + 0.5 * h * c);
+        nx = (p * ox - h * fx[n] * ix[n]) * q;
+        ny = (p * oy - h * fy[n] * iy[n]) * q;
+        nz = (p * oz - h * fz[n] * iz[n]) * q;
+        const double va = 0.5 * (ox + nx), vb = 0.5 * (oy + ny), vc = 0.5 * (oz + nz);
+        diss += h * c * ms[n] * (va * va + vb * vb + vc * vc);
+      } else {
+        nx = ox - h * fx[n] * ix[n];
+        ny = oy - h * fy[n] * iy[n];
+        nz = oz - h * fz[n] * iz[n];
+      }
+      ke += ms[n] * (first ? ox * ox + oy * oy + oz * oz : ox * nx + oy * ny + oz * nz);
+      vx[n] = nx;
+      vy[n] = ny;
+      vz[n] = nz;
+      ux[n] += dt * nx;
+      uy[n] += dt * ny;
+      uz[n] += dt * nz;
     }
-    ke += ms[n] * (first ? ox * ox + oy * oy + oz * oz : ox * nx + oy * ny + oz * nz);
-    vx[n] = nx;
-    vy[n] = ny;
-    vz[n] = nz;
-    ux[n] += dt * nx;
-    uy[n] += dt * ny;
-    uz[n] += dt * nz;
+    block_sums[3 * b] = se, block_sums[3 * b + 1] = ke, block_sums[3 * b + 2] = diss;
   }
+  double se = 0.0, ke = 0.0, diss = 0.0;
+  for (std::size_t b = 0; b < node_blocks; ++b)
+    se += block_sums[3 * b], ke += block_sums[3 * b + 1], diss += block_sums[3 * b + 2];
   // Strain energy: 1/2 u.K u with the external part taken back out of a.
   for (std::size_t q = 0; q < ext.size(); ++q) {
     const auto& e = ext[q];

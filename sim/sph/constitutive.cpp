@@ -133,9 +133,11 @@ void Constitutive::finish_with(const M& m, Particles& P, const Rates& R, const D
   constexpr bool kSoft = std::is_same_v<Fail, models::CrackSofteningFailure>;
   constexpr bool kFail = !std::is_same_v<Fail, models::NoFailure> && !kSoft;
   const std::size_t n = P.size();
-  double floor_j = 0.0;
+  // The energy the floor adds, per particle, summed below in index order: the same bits on
+  // any thread count.
+  floor_added_.assign(n, 0.0);
   std::size_t floored = 0;
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(+ : floor_j, floored)
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(+ : floored)
   for (std::size_t i = 0; i < n; ++i) {
     const int mat = P.material[i];
     if (!D.moves(i)) {
@@ -149,7 +151,7 @@ void Constitutive::finish_with(const M& m, Particles& P, const Rates& R, const D
     const double rho = P.rho[i];
     const auto th = models::floored_state(thermal_[mat], rho, e);
     if (e != e_kicked) {
-      floor_j += P.mass[i] * (e - e_kicked);
+      floor_added_[i] = P.mass[i] * (e - e_kicked);
       ++floored;
     }
     P.e[i] = e;
@@ -226,6 +228,8 @@ void Constitutive::finish_with(const M& m, Particles& P, const Rates& R, const D
       for (int k = 0; k < 6; ++k) P.s[k][i] = s[k];
     P.p[i] = p;
   }
+  double floor_j = 0.0;
+  for (double f : floor_added_) floor_j += f;
   floor_energy_j_ += floor_j;
   floor_events_ += floored;
 }

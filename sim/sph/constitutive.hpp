@@ -56,6 +56,7 @@ class Constitutive {
   AnyModels models_;
   std::array<models::ThermalTable, 2> thermal_;
   double floor_energy_j_ = 0.0;
+  std::vector<double> floor_added_;  // scratch of finish: the floor's energy per particle
   std::size_t floor_events_ = 0;
   models::ArtificialStress artificial_stress_;
   bool crack_response_ = false;

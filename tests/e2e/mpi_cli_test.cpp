@@ -1,7 +1,8 @@
-// `mpirun -np N hvi ...`: the same outputs, bit for bit, on 1, 2 and 3 ranks (par/comm.hpp,
-// docs/mpi.md). The scene is the default one, coarse enough for seconds a run: gauges.h5,
-// traces.csv, the snapshots and the location are compared byte for byte, summary.json but for
-// its timing and "ranks". A checkpoint written on one rank count continues on another.
+// `mpirun -np N hvi ...`: the same outputs, bit for bit, on 1, 2 and 3 ranks and any threads
+// per rank (par/comm.hpp, docs/mpi.md). The scene is the default one, coarse enough for seconds a
+// run: gauges.h5, traces.csv, the snapshots and the location are compared byte for byte,
+// summary.json but for its timing and "ranks". A checkpoint written on one rank count continues on
+// another.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -19,7 +20,7 @@ namespace {
 
 nlohmann::json comparable_across_ranks(const fs::path& dir) {
   auto j = summary_without_timing(nlohmann::json::parse(slurp(dir / "summary.json")));
-  j.erase("ranks");
+  j.erase("ranks"), j.erase("threads");
   return j;
 }
 
@@ -66,7 +67,10 @@ void expect_same_outputs(const fs::path& a, const fs::path& b) {
 TEST_F(MpiCli, RunIsBitIdenticalOnOneTwoAndThreeRanks) {
   const fs::path one = dir_ / "one", two = dir_ / "two", three = dir_ / "three";
   ASSERT_EQ(run("run " + scene_ + sets_ + " --out " + one.string()).code, 0);
-  Result r = mpirun(2, "run " + scene_ + sets_ + " --out " + two.string());
+  // Two ranks of two threads each: neither the rank count nor the thread count shows.
+  std::string two_threads = sets_;
+  two_threads.replace(two_threads.find("--threads 1"), 11, "--threads 2");
+  Result r = mpirun(2, "run " + scene_ + two_threads + " --out " + two.string());
   ASSERT_EQ(r.code, 0) << r.err;
   r = mpirun(3, "run " + scene_ + sets_ + " --out " + three.string());
   ASSERT_EQ(r.code, 0) << r.err;
@@ -74,7 +78,7 @@ TEST_F(MpiCli, RunIsBitIdenticalOnOneTwoAndThreeRanks) {
   expect_same_outputs(one, three);
   const auto s2 = nlohmann::json::parse(slurp(two / "summary.json"));
   EXPECT_EQ(s2["ranks"], 2);
-  EXPECT_EQ(s2["threads"], 1);
+  EXPECT_EQ(s2["threads"], 2);
   EXPECT_EQ(nlohmann::json::parse(slurp(three / "summary.json"))["ranks"], 3);
   // Rank 0 alone writes: nothing else appears beside the outputs.
   EXPECT_FALSE(fs::exists(two / "checkpoint.h5"));
