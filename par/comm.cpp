@@ -86,44 +86,22 @@ void Comm::receive(int from, std::span<double> values, int tag) const {
 
 unsigned Comm::bit_or(unsigned flags) const {
   if (size_ == 1) return flags;
-  unsigned all = 0;
 #ifdef HVI_WITH_MPI
+  unsigned all = 0;
   MPI_Allreduce(&flags, &all, 1, MPI_UNSIGNED, MPI_BOR, MPI_COMM_WORLD);
+  return all;
 #else
-  (void)all;
   no_mpi();
 #endif
-  return all;
 }
 
 double Comm::sum(double value) const {
   if (size_ == 1) return value;
-  double all = 0.0;
 #ifdef HVI_WITH_MPI
+  double all = 0.0;
   MPI_Allreduce(&value, &all, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-#else
-  no_mpi();
-#endif
   return all;
-}
-
-double Comm::max(double value) const {
-  if (size_ == 1) return value;
-  double all = 0.0;
-#ifdef HVI_WITH_MPI
-  MPI_Allreduce(&value, &all, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
 #else
-  no_mpi();
-#endif
-  return all;
-}
-
-void Comm::broadcast(std::span<double> values) const {
-  if (size_ == 1) return;
-#ifdef HVI_WITH_MPI
-  MPI_Bcast(values.data(), as_count(values.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD);
-#else
-  (void)values;
   no_mpi();
 #endif
 }

@@ -37,9 +37,6 @@ class Comm {
   // Bitwise OR of the ranks' flags (a stop request, a checkpoint due).
   unsigned bit_or(unsigned flags) const;
   double sum(double value) const;
-  double max(double value) const;
-  // Every rank: rank 0's bytes.
-  void broadcast(std::span<double> values) const;
   void barrier() const;
   // Ends every rank of the run with this exit code (a rank that cannot go on while the
   // others wait for it in a collective).
