@@ -23,7 +23,7 @@ double process_cpu_s() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-hvi::sim::Scene sphere_on_plate(double ratio, bool corrected = false) {
+hvi::sim::Scene sphere_on_plate(double ratio, bool corrected = false, bool switched = false) {
   using namespace hvi::sim;
   Scene sc;
   sc.projectile.material = hvi::read_material_file(HVI_DATA_DIR "/materials/al1100.toml");
@@ -42,16 +42,23 @@ hvi::sim::Scene sphere_on_plate(double ratio, bool corrected = false) {
   sc.physics.symmetry_y = true;
   sc.physics.symmetry_z = true;
   sc.physics.kernel_correction = corrected;
+  if (switched) {  // docs/ladder.md's overshoot setting: alpha 2 in a shock, 1 behind it
+    sc.physics.viscosity_switch = true;
+    sc.physics.viscosity_alpha = 2.0;
+    sc.physics.viscosity_alpha_min = 1.0;
+  }
   return sc;
 }
 
 // Third argument: 1 = physics.kernel_correction (the moments pass, B per
-// particle and 9 stress components per pair: what the correction costs).
+// particle and 9 stress components per pair: what the correction costs). Fourth: 1 = the
+// Morris-Monaghan viscosity switch (a scale per particle and its update).
 void BM_SphStep(benchmark::State& state) {
   hvi::sim::sph::SolverOptions opt;
   opt.threads = static_cast<int>(state.range(0));
-  hvi::sim::sph::Solver s(
-      sphere_on_plate(0.1 * static_cast<double>(state.range(1)), state.range(2) != 0), opt);
+  hvi::sim::sph::Solver s(sphere_on_plate(0.1 * static_cast<double>(state.range(1)),
+                                          state.range(2) != 0, state.range(3) != 0),
+                          opt);
   // Into the impact, so that the shocked, deforming state is what is timed.
   for (int k = 0; k < 40; ++k) s.advance(s.stable_dt());
   const double c0 = process_cpu_s();
@@ -63,12 +70,13 @@ void BM_SphStep(benchmark::State& state) {
   state.counters["particles"] = static_cast<double>(s.size());
 }
 BENCHMARK(BM_SphStep)
-    ->Args({1, 12, 0})
-    ->Args({2, 12, 0})
-    ->Args({1, 13, 0})
-    ->Args({2, 13, 0})
-    ->Args({1, 13, 1})
-    ->Args({2, 13, 1})
+    ->Args({1, 12, 0, 0})
+    ->Args({2, 12, 0, 0})
+    ->Args({1, 13, 0, 0})
+    ->Args({2, 13, 0, 0})
+    ->Args({1, 13, 1, 0})
+    ->Args({2, 13, 1, 0})
+    ->Args({1, 13, 0, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -15,7 +15,7 @@
 
 namespace hvi::sim {
 
-inline constexpr std::array<std::string_view, 20> kEffectOrder = {
+inline constexpr std::array<std::string_view, 21> kEffectOrder = {
     "sph",                       // SPH near field
     "fe",                        // FE far field
     "sph_fe_tie",                // the two tied (docs/tie.md)
@@ -27,6 +27,7 @@ inline constexpr std::array<std::string_view, 20> kEffectOrder = {
     "principal_stress_failure",  // tensile failure on the largest principal stress
     "thermal_softening",         // Steinberg-Guinan's melt-temperature term
     "artificial_viscosity",      // Monaghan alpha, beta
+    "viscosity_switch",          // Morris-Monaghan time-dependent alpha, beta
     "artificial_stress",         // Monaghan epsilon (tensile instability)
     "xsph",                      // XSPH velocity smoothing
     "kernel_correction",         // Bonet-Lok gradient correction

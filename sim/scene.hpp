@@ -72,9 +72,17 @@ struct PhysicsSpec {
   StrengthKind strength = StrengthKind::steinberg_guinan;
   FailureKind failure = FailureKind::principal_stress;
   bool thermal = true;
+  // Monaghan's alpha and beta; with the switch, alpha's value in a shock.
   double viscosity_alpha = 1.0;
   double viscosity_beta = 2.0;
-  double artificial_stress = 0.3;  // Monaghan epsilon; 0 switches it off
+  // Morris and Monaghan's switch (models/viscosity.hpp), named by the scene: away from a shock
+  // alpha relaxes to alpha_min. docs/ladder.md measures it: with alpha = 2 in a shock and
+  // alpha_min = 1 the front overshoots by 0.2-1.4 % at 1-20 km/s (1.4-7.7 % without it).
+  bool viscosity_switch = false;
+  double viscosity_alpha_min = 0.1;  // Morris and Monaghan's
+  double viscosity_decay = 0.1;      // l: relaxation over h / (l c), Morris and Monaghan's
+  double viscosity_gain = 20.0;      // k: the source's gain, calibrated on the EOS rung
+  double artificial_stress = 0.3;    // Monaghan epsilon; 0 switches it off
   bool xsph = false;
   double xsph_epsilon = 0.5;
   // SPH: first-order kernel-gradient correction (Bonet & Lok) of the stress

@@ -161,6 +161,18 @@ std::vector<Key> make_registry(Pending& pending) {
       number(&Scene::physics, &PhysicsSpec::viscosity_alpha));
   add("physics.viscosity_beta", Type::number, "Monaghan's beta >= 0",
       number(&Scene::physics, &PhysicsSpec::viscosity_beta));
+  add("physics.viscosity_switch", Type::string, "none or morris_monaghan",
+      [](Scene& s, const Value& v) {
+        s.physics.viscosity_switch =
+            pick<bool>({"none", "morris_monaghan"}, {false, true}, std::get<std::string>(v));
+      },
+      {"none", "morris_monaghan"});
+  add("physics.viscosity_alpha_min", Type::number, "the switch's alpha away from shocks, > 0",
+      number(&Scene::physics, &PhysicsSpec::viscosity_alpha_min));
+  add("physics.viscosity_decay", Type::number, "the switch's decay l in (0, 1]",
+      number(&Scene::physics, &PhysicsSpec::viscosity_decay));
+  add("physics.viscosity_gain", Type::number, "the switch's source gain k in [1, 100]",
+      number(&Scene::physics, &PhysicsSpec::viscosity_gain));
   add("physics.artificial_stress", Type::number, "Monaghan's epsilon in [0, 1) (0: off)",
       number(&Scene::physics, &PhysicsSpec::artificial_stress));
   add("physics.xsph", Type::boolean, "true or false", boolean(&Scene::physics, &PhysicsSpec::xsph));

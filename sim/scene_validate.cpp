@@ -159,6 +159,15 @@ Validation validate(const PhysicsSpec& ph, const Scene& s) {
     return problem("physics.viscosity_alpha", "expected 0 <= alpha <= 10");
   if (!(ph.viscosity_beta >= 0.0 && ph.viscosity_beta <= 10.0))
     return problem("physics.viscosity_beta", "expected 0 <= beta <= 10");
+  // With alpha = 0 there is no linear term for the switch to scale: it is inert.
+  if (ph.viscosity_switch && ph.viscosity_alpha > 0.0) {
+    if (!(ph.viscosity_alpha_min > 0.0 && ph.viscosity_alpha_min <= ph.viscosity_alpha))
+      return problem("physics.viscosity_alpha_min", "expected 0 < alpha_min <= viscosity_alpha");
+    if (!(ph.viscosity_decay > 0.0 && ph.viscosity_decay <= 1.0))
+      return problem("physics.viscosity_decay", "expected 0 < l <= 1");
+    if (!(ph.viscosity_gain >= 1.0 && ph.viscosity_gain <= 100.0))
+      return problem("physics.viscosity_gain", "expected 1 <= k <= 100");
+  }
   if (!(ph.artificial_stress >= 0.0 && ph.artificial_stress < 1.0))
     return problem("physics.artificial_stress", "expected epsilon in [0, 1)");
   if (!(ph.xsph_epsilon >= 0.0 && ph.xsph_epsilon <= 1.0))

@@ -11,6 +11,24 @@
 //   c_sig,i = c_i + max_j |v_ij| + 1.2 (alpha c_i + beta max_j |mu_ij|).
 // The functions are the pair loop's own (sim/sph/pair_kernel.hpp calls them inside its SIMD
 // loop): written branch-free so that the loop stays vectorised.
+//
+// A switch (physics.viscosity_switch = "morris_monaghan") gives each particle its own scale
+// s_i in [alpha_min / alpha, 1] of alpha; a pair takes s_ij = (s_i + s_j) / 2. beta is not
+// scaled (as in SWIFT's SPHENIX scheme): its term, quadratic in mu, is already negligible in
+// a weak wave, and it is what keeps particles from passing through each other where the
+// flow converges fast without compressing (jets, the contact at 12 km/s).
+// Morris and Monaghan's time-dependent viscosity (J. Comput. Phys. 136, 41, 1997), with the
+// bounded source of Rosswog et al. (A&A 360, 171, 2000), in units of alpha:
+//   ds_i/dt = -(s_i - s_min) l c_i / h + k max(-div v_i, 0) (1 - s_i),
+// so s rises where the material is being compressed and relaxes to s_min over h / (l c), a
+// few smoothing lengths of wave travel behind a front: shocks keep their full viscosity,
+// the waves that follow them (release, spall, the elastic waves in the plate) are not
+// smeared by it. k = 1 is their form. A gas shock compresses by a factor up to 4, a solid's
+// by 1.1-1.6, so the integral of the source over a front, k ln(rho2 / rho1), is small in a
+// solid: k scales it (docs/ladder.md measures it). Without the switch s = 1 everywhere and
+// the pair terms are those above, bit for bit.
+
+#include <algorithm>
 
 namespace hvi::sim::models {
 
@@ -26,17 +44,35 @@ struct MonaghanViscosity {
   return h * (v_dot_x < 0.0 ? v_dot_x : 0.0) / (r2 + eta2);
 }
 
-// Pi_ij for mu_ij, the two sound speeds and the two densities.
+// Pi_ij for mu_ij, the two sound speeds and the two densities, at the pair's scale s_ij.
 [[gnu::always_inline]] inline double viscous_pressure(const MonaghanViscosity& v, double mu,
                                                       double ci, double cj, double rhoi,
-                                                      double rhoj) {
-  return (-v.alpha * 0.5 * (ci + cj) * mu + v.beta * mu * mu) * 2.0 / (rhoi + rhoj);
+                                                      double rhoj, double s_ij) {
+  return (-v.alpha * s_ij * 0.5 * (ci + cj) * mu + v.beta * mu * mu) * 2.0 / (rhoi + rhoj);
 }
 
-// The CFL signal speed of particle i from its largest |v_ij| and |mu_ij| over neighbours.
+// The CFL signal speed of particle i from its largest |v_ij|, |mu_ij| and s_ij over
+// neighbours.
 [[gnu::always_inline]] inline double signal_speed(const MonaghanViscosity& v, double ci,
-                                                  double max_speed, double max_mu) {
-  return ci + max_speed + 1.2 * (v.alpha * ci + v.beta * max_mu);
+                                                  double max_speed, double max_mu,
+                                                  double max_scale) {
+  return ci + max_speed + 1.2 * (v.alpha * max_scale * ci + v.beta * max_mu);
+}
+
+struct ViscositySwitch {
+  double scale_min = 1.0;  // alpha_min / alpha
+  double decay = 0.1;      // l
+  double gain = 1.0;       // k
+  bool active() const { return scale_min < 1.0; }
+};
+
+// s_i after a step dt, from compression_rate = max(-div v_i, 0), c_i and h: the equation
+// above taken implicit in s (backward Euler), so s stays in [scale_min, 1] for any dt.
+inline double next_viscosity_scale(const ViscositySwitch& w, double s, double compression_rate,
+                                   double c, double h, double dt) {
+  const double relax = w.decay * c / h, source = w.gain * compression_rate;
+  const double s_next = (s + dt * (relax * w.scale_min + source)) / (1.0 + dt * (relax + source));
+  return std::clamp(s_next, w.scale_min, 1.0);  // the quotient's rounding may cross a bound
 }
 
 }  // namespace hvi::sim::models

@@ -35,6 +35,7 @@ InitialState build_initial_state(const Scene& scene, double dx, double h, double
     P.eps_p.push_back(0.0);
     P.damage.push_back(0.0);
     P.temperature.push_back(m.reference_temperature_k);
+    P.viscosity_scale.push_back(1.0);
     P.material.push_back(static_cast<std::uint8_t>(mat));
     P.x0.push_back(x);
     P.y0.push_back(y);

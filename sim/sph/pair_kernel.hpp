@@ -50,6 +50,7 @@ struct SlotData {
   const double* rho;
   const double* c;
   const double* vol;  // m / rho
+  const double* vs;   // viscosity scale s (models/viscosity.hpp; 1 without the switch)
   // sigma / rho^2 (strength, xx yy zz xy xz yz) or a[0] = -p / rho^2; with the
   // kernel correction C = sigma / rho^2 B, row-major, 9 components.
   const double* a[9];
@@ -275,6 +276,7 @@ template <Isa I, bool Str, bool AS, bool XS, bool KC>
   const double* __restrict RHO = D.rho;
   const double* __restrict C = D.c;
   const double* __restrict VOL = D.vol;
+  const double* __restrict VS = D.vs;
   const double* __restrict A0 = D.a[0];
   const double* __restrict R0 = D.r[0];
   const double* __restrict A1 = D.a[1];
@@ -313,6 +315,7 @@ template <Isa I, bool Str, bool AS, bool XS, bool KC>
     const std::size_t cnt = padded_neighbours<I>(D, rows, nr, i, s2, list, R2buf);
     const std::size_t nvec = cnt / vw;  // tells the compiler no remainder is left
     const double vxi = VX[i], vyi = VY[i], vzi = VZ[i], rhoi = RHO[i], ci = C[i];
+    const double si = VS[i];
     const double ai0 = A0[i], ri0 = R0[i];
     double ai1 = 0, ai2 = 0, ai3 = 0, ai4 = 0, ai5 = 0, ri1 = 0, ri2 = 0, ri3 = 0, ri4 = 0, ri5 = 0;
     double ai6 = 0, ai7 = 0, ai8 = 0;
@@ -321,11 +324,11 @@ template <Isa I, bool Str, bool AS, bool XS, bool KC>
       ri1 = R1[i], ri2 = R2[i], ri3 = R3[i], ri4 = R4[i], ri5 = R5[i];
     }
     if constexpr (KC) ai6 = A6[i], ai7 = A7[i], ai8 = A8[i];
-    double s_rho = 0, s_x = 0, s_y = 0, s_z = 0, s_e = 0, s_mu = 0, s_v2 = 0;
+    double s_rho = 0, s_x = 0, s_y = 0, s_z = 0, s_e = 0, s_mu = 0, s_v2 = 0, s_sc = si;
     double l0 = 0, l1 = 0, l2 = 0, l3 = 0, l4 = 0, l5 = 0, l6 = 0, l7 = 0, l8 = 0;
     double x_x = 0, x_y = 0, x_z = 0;
 #pragma omp simd reduction(+ : s_rho, s_x, s_y, s_z, s_e, l0, l1, l2, l3, l4, l5, l6, l7, l8, \
-                               x_x, x_y, x_z) reduction(max : s_mu, s_v2)
+                               x_x, x_y, x_z) reduction(max : s_mu, s_v2, s_sc)
     for (std::size_t n = 0; n < nvec * vw; ++n) {
       const std::uint64_t j = list[n];
       const double dxx = xi - X[j], dyy = yi - Y[j], dzz = zi - Z[j];
@@ -341,8 +344,10 @@ template <Isa I, bool Str, bool AS, bool XS, bool KC>
       const double rhoj = RHO[j];
       // Monaghan viscosity for approaching pairs (mu = 0 otherwise).
       const double mu = models::approach_rate(h, vr, r2, eta2);
-      const double pi_ij = models::viscous_pressure(visc, mu, ci, C[j], rhoi, rhoj);
+      const double sij = 0.5 * (si + VS[j]);
+      const double pi_ij = models::viscous_pressure(visc, mu, ci, C[j], rhoi, rhoj, sij);
       s_mu = s_mu > -mu ? s_mu : -mu;
+      s_sc = s_sc > sij ? s_sc : sij;
       const double v2 = vx * vx + vy * vy + vz * vz;
       s_v2 = s_v2 > v2 ? s_v2 : v2;
       // Artificial stress f_ij^4 (R_i + R_j), added to the stress term below.
@@ -408,7 +413,7 @@ template <Isa I, bool Str, bool AS, bool XS, bool KC>
       L[8] = l8;
     }
     o.xs_x[p] = o.eps_xsph * x_x, o.xs_y[p] = o.eps_xsph * x_y, o.xs_z[p] = o.eps_xsph * x_z;
-    o.signal[p] = models::signal_speed(visc, ci, std::sqrt(s_v2), s_mu);
+    o.signal[p] = models::signal_speed(visc, ci, std::sqrt(s_v2), s_mu, s_sc);
   }
 }
 

@@ -41,7 +41,7 @@ void PairPass::pack(const Particles& P, const PredictedState& Q, const Ghosts& G
                     const CellList& C) {
   const std::size_t n = P.size(), ns = C.slots();
   const auto& order = C.order();
-  for (auto* v : {&vx_, &vy_, &vz_, &m_, &rho_, &c_, &vol_}) v->resize(ns);
+  for (auto* v : {&vx_, &vy_, &vz_, &m_, &rho_, &c_, &vol_, &vs_}) v->resize(ns);
   for (int c = 0; c < (Str ? 6 : 1); ++c) a_[c].resize(ns), r_[c].resize(ns);
 #pragma omp parallel for num_threads(terms_.threads) schedule(static)
   for (std::size_t k = 0; k < ns; ++k) {
@@ -57,6 +57,7 @@ void PairPass::pack(const Particles& P, const PredictedState& Q, const Ghosts& G
     rho_[k] = rho;
     c_[k] = Q.c[i];
     vol_[k] = P.mass[i] / rho;
+    vs_[k] = P.viscosity_scale[i];
     const double ir2 = 1.0 / (rho * rho);
     if constexpr (Str) {
       const double f[6] = {1.0, 1.0, 1.0, fy, fz, fy * fz};
@@ -78,6 +79,7 @@ detail::PassContext PairPass::context(const CellList& C, std::size_t n, Rates& R
   d.x = C.x().data(), d.y = C.y().data(), d.z = C.z().data();
   d.vx = vx_.data(), d.vy = vy_.data(), d.vz = vz_.data();
   d.m = m_.data(), d.rho = rho_.data(), d.c = c_.data(), d.vol = vol_.data();
+  d.vs = vs_.data();
   for (int c = 0; c < 9; ++c) d.a[c] = a_[c].empty() ? nullptr : a_[c].data();
   for (int c = 0; c < 6; ++c) d.r[c] = r_[c].empty() ? nullptr : r_[c].data();
   d.ghost = C.ghost().data();

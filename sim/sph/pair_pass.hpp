@@ -75,7 +75,7 @@ class PairPass {
   PairTerms terms_;
   double inv_w_dx_ = 0.0;
   // Neighbour data per sorted slot (pair_kernel.hpp's SlotData).
-  std::vector<double> vx_, vy_, vz_, m_, rho_, c_, vol_;
+  std::vector<double> vx_, vy_, vz_, m_, rho_, c_, vol_, vs_;
   std::array<std::vector<double>, 9> a_;  // 6 (sigma / rho^2) or 9 (C, kernel correction)
   std::array<std::vector<double>, 6> r_;  // artificial stress / rho^2
   // Kernel correction: moments M and B = M^-1, 6 per particle, symmetric; the stencil rows

@@ -76,6 +76,12 @@ PairTerms pair_terms(const Scene& sc, int threads, const par::Comm& comm) {
   return t;
 }
 
+models::ViscositySwitch viscosity_switch(const Scene& sc) {
+  const auto& ph = sc.physics;
+  if (!ph.viscosity_switch || !(ph.viscosity_alpha > 0)) return {};
+  return {ph.viscosity_alpha_min / ph.viscosity_alpha, ph.viscosity_decay, ph.viscosity_gain};
+}
+
 }  // namespace
 
 class Solver::Impl {
@@ -93,7 +99,10 @@ class Solver::Impl {
         h(terms.h),
         cfl(sc.time.cfl),
         constitutive(sc, options.failure_response, threads, P),
-        pairs(terms) {
+        pairs(terms),
+        visc_switch(viscosity_switch(sc)) {
+    if (visc_switch.active())
+      std::fill(P.viscosity_scale.begin(), P.viscosity_scale.end(), visc_switch.scale_min);
     driven.list = std::move(init.driven);
     driven.flag.assign(P.size(), 0);
     for (std::size_t i : driven.list) driven.flag[i] = 1;
@@ -111,6 +120,7 @@ class Solver::Impl {
   double h = 0.0, cfl = 0.3;
   Constitutive constitutive;
   PairPass pairs;
+  models::ViscositySwitch visc_switch;
   Rates rates;
   PredictedState predicted;
   Ghosts ghosts;
@@ -149,6 +159,19 @@ class Solver::Impl {
       P.e[i] += half * rates.de[i];
       if (with_s)
         for (int k = 0; k < 6; ++k) P.s[k][i] += half * rates.sdot[k][i];
+    }
+  }
+
+  // The switch's scales after a step dt, from the compression rate -div v = drho / rho of
+  // the rates just evaluated (models/viscosity.hpp).
+  void update_viscosity_scale(double dt) {
+    if (!visc_switch.active()) return;
+    const std::size_t n = P.size();
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double rate = std::max(rates.drho[i] / P.rho[i], 0.0);
+      P.viscosity_scale[i] = models::next_viscosity_scale(visc_switch, P.viscosity_scale[i], rate,
+                                                          predicted.c[i], h, dt);
     }
   }
 
@@ -209,6 +232,7 @@ void Solver::advance(double dt) {
   s.drift(dt);
   s.evaluate(half);
   s.constitutive.finish(s.P, s.rates, s.driven, half);
+  s.update_viscosity_scale(dt);
   if (s.driven.active) {
     double w = 0.0;
     for (std::size_t i : s.driven.list)
@@ -258,6 +282,7 @@ void Solver::save_state(io::Archive& a) const {
   a.put("sph/dt_stable", s.dt_stable);
   a.put("sph/boundary_work", s.boundary_work);
   a.put("sph/driven_active", s.driven.active ? 1.0 : 0.0);
+  if (s.visc_switch.active()) a.put("sph/viscosity_scale", s.P.viscosity_scale);
   s.constitutive.save_state(a);
 }
 
@@ -276,6 +301,7 @@ void Solver::load_state(const io::Archive& a) {
   s.dt_stable = a.scalar("sph/dt_stable");
   s.boundary_work = a.scalar("sph/boundary_work");
   s.driven.active = a.scalar("sph/driven_active") != 0.0;
+  if (s.visc_switch.active()) s.P.viscosity_scale = a.get("sph/viscosity_scale", n);
   s.constitutive.load_state(a, n);
   // The neighbour structure of these positions, as the last rate evaluation left it.
   s.ghosts.clear();
@@ -321,6 +347,7 @@ std::vector<std::string> Solver::effects() const {
   if (sc.physics.failure == FailureKind::damage) e.push_back("damage_failure");
   const PairTerms& terms = impl_->terms;
   if (terms.viscosity.active()) e.push_back("artificial_viscosity");
+  if (terms.viscosity.active() && impl_->visc_switch.active()) e.push_back("viscosity_switch");
   if (terms.artificial_stress) e.push_back("artificial_stress");
   if (terms.xsph) e.push_back("xsph");
   if (terms.kernel_correction) e.push_back("kernel_correction");

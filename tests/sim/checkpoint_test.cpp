@@ -103,6 +103,16 @@ TEST_F(Checkpoint, SphOnlyFlyerPlateRestartIsBitIdentical) {
                            {"time.end_s=0.12e-6", "time.snapshot_interval_s=0.05e-6"}, 20);
 }
 
+// The switch's per-particle scale is state (sph/viscosity_scale): without it in the
+// checkpoint the restarted run would start from alpha_min everywhere.
+TEST_F(Checkpoint, SphWithTheViscositySwitchRestartIsBitIdentical) {
+  expect_restart_identical(
+      "flyer-plate.toml",
+      {"time.end_s=0.12e-6", "time.snapshot_interval_s=0.05e-6",
+       "physics.viscosity_switch=\"morris_monaghan\"", "physics.viscosity_alpha=2"},
+      20);
+}
+
 TEST_F(Checkpoint, FeOnlyPlateRestartIsBitIdentical) {
   expect_restart_identical(
       "pencil-lead-break.toml",

@@ -9,8 +9,9 @@
 // - plateau pressure at 1 mm depth and shock speed within 1 % of the jump;
 // - the probes next to the contact (0.25 mm either side) within 5 % of the
 //   same pressure (pressure is continuous across the contact);
-// - front overshoot (peak / plateau - 1 at 1 mm): 3 % with alpha = beta = 2;
-//   with the default viscosity, what it gives today (kOvershootBound).
+// - front overshoot (peak / plateau - 1 at 1 mm): 3 % with alpha = 2 in the shock
+//   (Morris-Monaghan switch, alpha 1 behind it) and with alpha = beta = 2 everywhere; with
+//   the default viscosity (alpha 1, beta 2), what it gives today (kOvershootBound).
 // The run and the picks: L::measure_eos (tests/sim/ladder.hpp). With
 // physics.eos = linear the plateau misses by 7 % at 1 km/s and never reaches
 // half the Hugoniot pressure at 6 and 20 km/s: the test fails.
@@ -31,20 +32,26 @@ namespace L = hvi::sim::ladder;
 struct EosCase {
   const char* projectile;
   double velocity_m_s;
-  // Monaghan viscosity the scene names; 0, 0: the scene's default (1, 2).
-  double alpha = 0.0, beta = 0.0;
+  // What the case changes in the scene's physics (empty: the default viscosity).
+  const char* viscosity = "";
 };
+
+// The viscosities the cases run besides the default (physics.* keys, ';'-separated).
+constexpr const char* kSwitched =
+    "viscosity_switch=\"morris_monaghan\";viscosity_alpha=2;viscosity_alpha_min=1";
+constexpr const char* kFixed2 = "viscosity_alpha=2;viscosity_beta=2";
 
 void PrintTo(const EosCase& c, std::ostream* os) {
   *os << c.projectile << "@" << c.velocity_m_s;
-  if (c.alpha > 0) *os << " alpha " << c.alpha << " beta " << c.beta;
+  if (*c.viscosity) *os << " " << c.viscosity;
 }
 
-// The front overshoots its plateau by the ringing behind it. With the default
-// Monaghan viscosity (alpha = 1, beta = 2) that is 1.4-7.7 % from 1 to 20 km/s
-// (docs/ladder.md): held at kOvershootBound, not the 3 % the issue asks for.
-// With alpha = 2, beta = 2 it is 0.2-1.2 % (plateau and Us unchanged within
-// 0.7 %): held at the 3 % target.
+// The front overshoots its plateau by the ringing behind it. With the default Monaghan
+// viscosity (alpha = 1, beta = 2) that is 1.4-7.7 % from 1 to 20 km/s (docs/ladder.md): held
+// at kOvershootBound, not the 3 % the issue asks for. alpha = 2 in the shock, by the switch
+// (0.2-1.4 %) or everywhere (0.2-1.2 %), is held at the 3 % target. The default keeps alpha 1
+// because alpha 2 in the shock widens the contact's start-up heating: the flyer at 0.9 of
+// the melt onset then melts 0.55-0.85 mm deep (Thermal.FlyerPlateMelts..., docs/ladder.md).
 constexpr double kOvershootBound = 0.10;
 constexpr double kOvershootTarget = 0.03;
 
@@ -53,9 +60,10 @@ class EosLadder : public ::testing::TestWithParam<EosCase> {};
 TEST_P(EosLadder, PlateauShockSpeedAndContactMatchTheImpedanceMatch) {
   const auto c = GetParam();
   std::vector<std::string> physics;
-  if (c.alpha > 0) {
-    physics.push_back(fmt::format("physics.viscosity_alpha={:g}", c.alpha));
-    physics.push_back(fmt::format("physics.viscosity_beta={:g}", c.beta));
+  for (std::string v = c.viscosity; !v.empty();) {
+    const auto cut = v.find(';');
+    physics.push_back("physics." + v.substr(0, cut));
+    v = cut == std::string::npos ? "" : v.substr(cut + 1);
   }
   const auto r = L::measure_eos(c.projectile, c.velocity_m_s, physics);
   ASSERT_TRUE(r.why_not.empty()) << r.why_not;
@@ -66,15 +74,15 @@ TEST_P(EosLadder, PlateauShockSpeedAndContactMatchTheImpedanceMatch) {
   EXPECT_LT(std::abs(r.shock_speed_error), 0.01);
   EXPECT_LT(std::abs(r.contact_target_error), 0.05);
   EXPECT_LT(std::abs(r.contact_flyer_error), 0.05);
-  EXPECT_LT(r.overshoot, c.alpha > 0 ? kOvershootTarget : kOvershootBound);
+  EXPECT_LT(r.overshoot, *c.viscosity ? kOvershootTarget : kOvershootBound);
 }
 
-INSTANTIATE_TEST_SUITE_P(Speeds, EosLadder,
-                         ::testing::Values(EosCase{"al1100", 1000.0}, EosCase{"al1100", 6000.0},
-                                           EosCase{"al1100", 20000.0}, EosCase{"al2024", 1000.0},
-                                           EosCase{"al2024", 20000.0},
-                                           EosCase{"al1100", 4117.0, 2.0, 2.0},
-                                           EosCase{"al1100", 20000.0, 2.0, 2.0},
-                                           EosCase{"al2024", 6000.0, 2.0, 2.0}));
+INSTANTIATE_TEST_SUITE_P(
+    Speeds, EosLadder,
+    ::testing::Values(EosCase{"al1100", 1000.0}, EosCase{"al1100", 6000.0},
+                      EosCase{"al1100", 20000.0}, EosCase{"al2024", 1000.0},
+                      EosCase{"al2024", 20000.0}, EosCase{"al1100", 4117.0, kSwitched},
+                      EosCase{"al1100", 6000.0, kSwitched}, EosCase{"al2024", 20000.0, kSwitched},
+                      EosCase{"al1100", 4117.0, kFixed2}, EosCase{"al2024", 6000.0, kFixed2}));
 
 }  // namespace

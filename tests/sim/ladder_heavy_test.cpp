@@ -1,8 +1,9 @@
 // The ladder's longer studies (ctest label heavy; docs/ladder.md): the front
-// overshoot across 1-20 km/s with the default and the alpha = beta = 2
-// viscosity, and the spall rung's pull-back against the resolution.
+// overshoot across 1-20 km/s with the default viscosity, alpha = 2 in the shock (switch) and
+// alpha = beta = 2 everywhere, and the spall rung's pull-back against the resolution.
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/core.h>
@@ -16,20 +17,25 @@ namespace {
 namespace L = hvi::sim::ladder;
 
 // Tolerances, stated before the run: plateau and shock speed within 1 % at
-// every speed; overshoot within 3 % with alpha = beta = 2 and within 10 % with
-// the default (1, 2), which is what it gives (ladder_eos_test.cpp).
+// every speed; overshoot within 3 % with alpha = 2 in the shock (Morris-Monaghan switch,
+// alpha 1 behind it) and with alpha = beta = 2 everywhere; within 10 % with the default
+// (alpha 1, beta 2), which is what it gives (ladder_eos_test.cpp).
 TEST(LadderHeavy, OvershootAcrossSpeedsAndViscosities) {
-  HVI_RELEASE_ONLY("12 flyer plates");
+  HVI_RELEASE_ONLY("18 flyer plates");
+  const std::vector<std::pair<const char*, std::vector<std::string>>> viscosities = {
+      {"default", {}},
+      {"alpha = beta = 2", {"physics.viscosity_alpha=2", "physics.viscosity_beta=2"}},
+      {"switch, alpha 2 in the shock",
+       {"physics.viscosity_switch=\"morris_monaghan\"", "physics.viscosity_alpha=2",
+        "physics.viscosity_alpha_min=1"}}};
   for (double v : {1000.0, 2500.0, 4117.0, 6000.0, 12000.0, 20000.0})
-    for (bool strong : {false, true}) {
-      SCOPED_TRACE(fmt::format("{} m/s, {}", v, strong ? "alpha = beta = 2" : "default"));
-      std::vector<std::string> physics;
-      if (strong) physics = {"physics.viscosity_alpha=2", "physics.viscosity_beta=2"};
+    for (const auto& [name, physics] : viscosities) {
+      SCOPED_TRACE(fmt::format("{} m/s, {}", v, name));
       const auto r = L::measure_eos("al1100", v, physics);
       ASSERT_TRUE(r.why_not.empty()) << r.why_not;
       EXPECT_LT(std::abs(r.plateau_error), 0.01);
       EXPECT_LT(std::abs(r.shock_speed_error), 0.01);
-      EXPECT_LT(r.overshoot, strong ? 0.03 : 0.10);
+      EXPECT_LT(r.overshoot, std::string(name) == "default" ? 0.10 : 0.03);
     }
 }
 

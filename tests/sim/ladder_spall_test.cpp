@@ -42,4 +42,20 @@ TEST(SpallLadder, PullBackGivesTheFailureStress) {
   EXPECT_LT(std::abs(r.error), kAchieved);
 }
 
+// The same rung with the viscosity switch between alpha 2 in the shock and 0.1 behind it
+// (models/viscosity.hpp): the linear term no longer smears the 2-3 GPa pulse into a
+// triangle, the free face reaches 281 m/s instead of 268 and the pull-back gives 295 MPa
+// (-26 %). Held at kSwitchedBound, stated before the run from the sweep in docs/ladder.md; with
+// alpha 2 everywhere (HVI_MODEL_SWAP=no_viscosity_switch) it is -60 % and the test fails.
+constexpr double kSwitchedBound = 0.35;
+
+TEST(SpallLadder, ViscositySwitchKeepsThePulseAndThePullBack) {
+  HVI_RELEASE_ONLY("2 s of SPH in release, ten times that under the sanitizers");
+  const auto r = L::measure_spall({"physics.viscosity_switch=\"morris_monaghan\"",
+                                   "physics.viscosity_alpha=2", "physics.viscosity_alpha_min=0.1"});
+  ASSERT_TRUE(r.why_not.empty()) << r.why_not;
+  RecordProperty("spall_strength_error", std::to_string(r.error));
+  EXPECT_LT(std::abs(r.error), kSwitchedBound);
+}
+
 }  // namespace

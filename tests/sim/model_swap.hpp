@@ -34,6 +34,8 @@ inline Scene& apply_model_swap(Scene& sc) {
   } else if (swap == "no_viscosity") {
     ph.viscosity_alpha = 0.0;
     ph.viscosity_beta = 0.0;
+  } else if (swap == "no_viscosity_switch") {
+    ph.viscosity_switch = false;  // alpha at its shock value everywhere
   } else if (swap == "no_artificial_stress") {
     ph.artificial_stress = 0.0;
   } else if (swap == "no_kernel_correction") {
