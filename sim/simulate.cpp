@@ -164,7 +164,9 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   // CPU and wall time of the run before the checkpoint it was restarted from.
   double prior_cpu = 0.0, prior_wall = 0.0;
   auto last_checkpoint = std::chrono::steady_clock::now();
-  auto save_checkpoint = [&] {
+  // run_cpu_s: this run's CPU so far, summed over the ranks (a collective: every rank computes
+  // it at the same step, rank 0 writes).
+  auto save_checkpoint = [&](double run_cpu_s) {
     CpuScope c(timing.output);
     io::Archive a;
     stamp(a, scene);
@@ -182,7 +184,7 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
     a.put("run/next_snapshot", next_snapshot);
     if (snapshots) a.put("run/particle_snapshots", snapshots->times());
     if (plate_snapshots) a.put("run/plate_snapshots", plate_snapshots->times());
-    a.put("run/cpu_s", prior_cpu + cpu_now() - cpu0);
+    a.put("run/cpu_s", prior_cpu + run_cpu_s);
     a.put("run/wall_s",
           prior_wall +
               std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
@@ -255,13 +257,23 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   std::optional<std::string> failure;
   while (t < end * (1.0 - 1e-12)) {
     // A signal may reach the ranks at different steps: they stop together at the first step
-    // any of them saw it (one small reduction per step).
-    const bool stop_here = comm.bit_or(options.stop && options.stop->load() ? 1u : 0u) != 0u ||
-                           (options.stop_after_steps > 0 && steps >= options.stop_after_steps);
+    // any of them saw it. A checkpoint falls due by rank 0's clock; all ranks learn it in the
+    // same reduction (one small one per step), so that they sum their CPU time for it together.
+    const bool signalled = options.stop && options.stop->load();
+    const bool due =
+        options.checkpoint_interval_s > 0.0 && writes &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >=
+            options.checkpoint_interval_s;
+    const unsigned flags = comm.bit_or((signalled ? 1u : 0u) | (due ? 2u : 0u));
+    const bool stop_here =
+        (flags & 1u) != 0u || (options.stop_after_steps > 0 && steps >= options.stop_after_steps);
+    if (stop_here || (flags & 2u) != 0u) {
+      const double run_cpu_s = comm.sum(cpu_now() - cpu0);
+      if (writes) save_checkpoint(run_cpu_s);
+    }
     if (stop_here) {
       out.interrupted = true;
       out.stop_reason = "interrupted";
-      if (writes) save_checkpoint();
       break;
     }
     double dt = 0.0;
@@ -302,10 +314,6 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
     }
     t = t_new;
     if (snapshotting && t >= next_snapshot - 1e-15) write_snapshots(t);
-    if (options.checkpoint_interval_s > 0.0 && writes &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >=
-            options.checkpoint_interval_s)
-      save_checkpoint();
     progress.update(t / end,
                     fmt::format("step {}  t {:.3g} us  dt {:.3g} ns", steps, t * 1e6, dt * 1e9));
   }

@@ -44,8 +44,9 @@ class Checkpoint : public ::testing::Test {
   void TearDown() override { fs::remove_all(base_); }
 
   SimulationSummary run(const Scene& scene, const fs::path& dir, std::size_t stop_after = 0,
-                        const fs::path& restart = {}) {
+                        const fs::path& restart = {}, double checkpoint_interval_s = 0.0) {
     SimulateOptions o;
+    o.checkpoint_interval_s = checkpoint_interval_s;
     o.out_dir = dir;
     o.progress = false;
     o.threads = 1;
@@ -111,6 +112,25 @@ TEST_F(Checkpoint, SphWithTheViscositySwitchRestartIsBitIdentical) {
       {"time.end_s=0.12e-6", "time.snapshot_interval_s=0.05e-6",
        "physics.viscosity_switch=\"morris_monaghan\"", "physics.viscosity_alpha=2"},
       20);
+}
+
+// --checkpoint-interval-s: a checkpoint falls due at every step here. Writing them changes no
+// output, the run is not interrupted, and the last one (taken before the last step) restarts
+// to the same files.
+TEST_F(Checkpoint, IntervalCheckpointsChangeNothingAndTheLastOneRestarts) {
+  const Scene scene =
+      load_scene(fs::path(HVI_DATA_DIR) / "scenes" / "flyer-plate.toml", {"time.end_s=0.06e-6"});
+  const auto plain = run(scene, base_ / "plain");
+  const auto with = run(scene, base_ / "with", 0, {}, 1e-9);
+  EXPECT_FALSE(with.interrupted);
+  EXPECT_EQ(with.checkpoint, kCheckpointFile);
+  ASSERT_TRUE(fs::exists(base_ / "with" / kCheckpointFile));
+  for (const char* f : {"gauges.h5", "traces.csv"})
+    EXPECT_EQ(bytes(base_ / "plain" / f), bytes(base_ / "with" / f)) << f;
+  const auto again = run(scene, base_ / "with", 0, base_ / "with" / kCheckpointFile);
+  EXPECT_EQ(again.steps, plain.steps);
+  EXPECT_EQ(bytes(base_ / "plain" / "gauges.h5"), bytes(base_ / "with" / "gauges.h5"));
+  EXPECT_EQ(summary_without_timing(base_ / "plain"), summary_without_timing(base_ / "with"));
 }
 
 TEST_F(Checkpoint, FeOnlyPlateRestartIsBitIdentical) {
