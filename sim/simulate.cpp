@@ -20,6 +20,7 @@
 #include "core/error.hpp"
 #include "core/h5.hpp"
 #include "core/io.hpp"
+#include "core/machine.hpp"
 #include "core/progress.hpp"
 #include "sim/checkpoint.hpp"
 #include "sim/gauge_sampler.hpp"
@@ -69,6 +70,7 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   const double setup0 = cpu_now();
   RunModel model(scene, options.threads, comm);
   out.ranks = comm.size();
+  out.cpu = cpu_description();
   out.threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   GaugeSampler gauges(scene, model);
   timing.setup = cpu_now() - setup0;
@@ -80,7 +82,7 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   out.scene_as_run_json = scene.as_run_json;
   // What the solvers report they run, not what the scene names (a test holds them equal).
   out.effects = model.effects();
-  if (model.sph) out.particles = model.sph->size();
+  if (model.sph) out.particles = model.sph->size(), out.sph_simd = sph::simd_clone();
   if (model.fe) out.elements = model.fe->elements();
   if (model.sph && scene.projectile.velocity_m_s > 0.0) {
     const auto& pr = scene.projectile;

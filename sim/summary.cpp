@@ -18,6 +18,8 @@ nlohmann::json SimulationSummary::to_json() const {
   j["cpu_s"] = cpu_s;
   j["ranks"] = ranks;
   j["threads"] = threads;
+  j["cpu"] = cpu;
+  if (!sph_simd.empty()) j["sph_simd"] = sph_simd;
   auto opt = [](const std::optional<double>& v) {
     return v ? nlohmann::json(*v) : nlohmann::json();
   };

@@ -62,9 +62,11 @@ struct SimulationSummary {
   std::vector<std::string> warnings;
   std::size_t steps = 0;
   double wall_s = 0.0;
-  double cpu_s = 0.0;  // process CPU seconds of the whole call, summed over the ranks
-  int ranks = 1;       // MPI processes (par/comm.hpp)
-  int threads = 1;     // OpenMP threads per rank
+  double cpu_s = 0.0;    // process CPU seconds of the whole call, summed over the ranks
+  int ranks = 1;         // MPI processes (par/comm.hpp)
+  int threads = 1;       // OpenMP threads per rank
+  std::string cpu;       // the machine (core/machine.hpp): CPU times compare on the same one
+  std::string sph_simd;  // the SPH pair pass's clone (sph::simd_clone); empty without SPH
   ComponentTiming timing;
   std::vector<std::string> solvers;  // the solvers built: "sph", "fe", "tie"
   std::size_t sph_steps = 0;         // steps the SPH solver took (0: none built)

@@ -17,16 +17,17 @@
 // scaled (as in SWIFT's SPHENIX scheme): its term, quadratic in mu, is already negligible in
 // a weak wave, and it is what keeps particles from passing through each other where the
 // flow converges fast without compressing (jets, the contact at 12 km/s).
-// Morris and Monaghan's time-dependent viscosity (J. Comput. Phys. 136, 41, 1997), with the
-// bounded source of Rosswog et al. (A&A 360, 171, 2000), in units of alpha:
+// Morris and Monaghan's time-dependent viscosity (J. Comput. Phys., 1997), with the bounded
+// source of Rosswog et al. (2000), in units of alpha (sources: docs/ladder.md):
 //   ds_i/dt = -(s_i - s_min) l c_i / h + k max(-div v_i, 0) (1 - s_i),
-// so s rises where the material is being compressed and relaxes to s_min over h / (l c), a
-// few smoothing lengths of wave travel behind a front: shocks keep their full viscosity,
+// so s rises where the material is being compressed and relaxes to s_min over h / (l c), ten
+// smoothing lengths of wave travel behind a front at l = 0.1: shocks keep their full viscosity,
 // the waves that follow them (release, spall, the elastic waves in the plate) are not
 // smeared by it. k = 1 is their form. A gas shock compresses by a factor up to 4, a solid's
 // by 1.1-1.6, so the integral of the source over a front, k ln(rho2 / rho1), is small in a
-// solid: k scales it (docs/ladder.md measures it). Without the switch s = 1 everywhere and
-// the pair terms are those above, bit for bit.
+// solid: k scales it (docs/ladder.md measures it). The CFL signal speed takes alpha at the
+// largest s_ij of particle i's pairs. Without the switch s = 1 everywhere and the pair terms
+// are those above, bit for bit.
 
 #include <algorithm>
 

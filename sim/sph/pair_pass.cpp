@@ -8,6 +8,11 @@
 
 namespace hvi::sim::sph {
 
+std::string simd_clone() {
+  if (!detail::have_avx2()) return "baseline";
+  return detail::have_avx512() ? "avx512" : "avx2";
+}
+
 PairPass::PairPass(const PairTerms& terms)
     : terms_(terms),
       inv_w_dx_(1.0 / models::CubicSpline3D{terms.h}.w(terms.spacing)),

@@ -112,6 +112,10 @@ struct PointSample {
   std::array<double, 9> displacement_gradient{};
 };
 
+// The instruction set of the pair pass's clone this CPU runs: "avx512", "avx2" or "baseline"
+// (pair_kernel.hpp; summary.json "sph_simd"). Results agree between clones to round-off.
+std::string simd_clone();
+
 class Solver {
  public:
   // Builds the particles of the scene and evaluates the initial rates. Throws

@@ -1,12 +1,16 @@
 // SimulateOptions::write_summary: `hvi run` extends the summary and writes
 // summary.json once itself; simulate() then writes every other file but not it.
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "sim/scene.hpp"
 #include "sim/simulate.hpp"
+#include "sim/sph/solver.hpp"
 
 namespace {
 
@@ -36,6 +40,29 @@ TEST(SimulateSummary, WrittenOnlyWhenAskedFor) {
   EXPECT_TRUE(fs::exists(base / "caller" / "gauges.h5"));
   EXPECT_TRUE(fs::exists(base / "caller" / "traces.csv"));
   fs::remove_all(base);
+}
+
+// The machine the timings come from: the CPU as Linux names it, and the SPH clone it ran.
+TEST(SimulateSummary, SaysWhichCpuAndSimdTheTimingsComeFrom) {
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("hvi_simulate_machine_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  fs::remove_all(dir);
+  run_into(dir, true);
+  std::ifstream in(dir / "summary.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto j = nlohmann::json::parse(text.str());
+  ASSERT_TRUE(j.contains("cpu"));
+  const std::string cpu = j["cpu"];
+  EXPECT_FALSE(cpu.empty());
+  EXPECT_EQ(j["sph_simd"], hvi::sim::sph::simd_clone());
+  EXPECT_TRUE(j["sph_simd"] == "avx512" || j["sph_simd"] == "avx2" || j["sph_simd"] == "baseline");
+  std::ifstream info("/proc/cpuinfo");
+  if (info) {
+    EXPECT_NE(cpu, "unknown") << "Linux gives a model name";
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace
