@@ -8,21 +8,19 @@ namespace hvi {
 std::string cpu_description() {
   std::ifstream in("/proc/cpuinfo");
   std::string line, name, family, model;
-  auto value = [](const std::string& l) {
-    const auto colon = l.find(':');
-    std::string v = colon == std::string::npos ? "" : l.substr(colon + 1);
-    const auto first = v.find_first_not_of(" \t");
-    return first == std::string::npos ? std::string() : v.substr(first);
+  // "key<tabs>: value": the key without its padding, the value without its leading blank.
+  auto trimmed = [](std::string t) {
+    const auto first = t.find_first_not_of(" \t"), last = t.find_last_not_of(" \t");
+    return first == std::string::npos ? std::string() : t.substr(first, last - first + 1);
   };
   while (std::getline(in, line)) {
     if (line.empty()) break;  // the first processor's block ends here
-    const std::string key = line.substr(0, line.find(':'));
-    if (key.rfind("model name", 0) == 0)
-      name = value(line);
-    else if (key.rfind("cpu family", 0) == 0)
-      family = value(line);
-    else if (key.rfind("model", 0) == 0 && key.find("name") == std::string::npos)
-      model = value(line);
+    const auto colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    const std::string key = trimmed(line.substr(0, colon)), value = trimmed(line.substr(colon + 1));
+    if (key == "model name") name = value;
+    if (key == "cpu family") family = value;
+    if (key == "model") model = value;
   }
   if (name.empty()) return "unknown";
   if (family.empty() || model.empty()) return name;

@@ -27,7 +27,7 @@ inline constexpr std::array<std::string_view, 21> kEffectOrder = {
     "principal_stress_failure",  // tensile failure on the largest principal stress
     "thermal_softening",         // Steinberg-Guinan's melt-temperature term
     "artificial_viscosity",      // Monaghan alpha, beta
-    "viscosity_switch",          // Morris-Monaghan time-dependent alpha, beta
+    "viscosity_switch",          // Morris-Monaghan time-dependent alpha
     "artificial_stress",         // Monaghan epsilon (tensile instability)
     "xsph",                      // XSPH velocity smoothing
     "kernel_correction",         // Bonet-Lok gradient correction

@@ -431,8 +431,7 @@ std::vector<std::string> effects(const Scene& s) {
       out.emplace_back("thermal_softening");
     if (ph.viscosity_alpha > 0.0 || ph.viscosity_beta > 0.0)
       out.emplace_back("artificial_viscosity");
-    if (ph.viscosity_switch && ph.viscosity_alpha_min < ph.viscosity_alpha)
-      out.emplace_back("viscosity_switch");
+    if (ph.viscosity_switched()) out.emplace_back("viscosity_switch");
     if (ph.artificial_stress > 0.0) out.emplace_back("artificial_stress");
     if (ph.xsph) out.emplace_back("xsph");
     if (ph.kernel_correction) out.emplace_back("kernel_correction");

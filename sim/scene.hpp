@@ -82,7 +82,11 @@ struct PhysicsSpec {
   double viscosity_alpha_min = 0.1;  // Morris and Monaghan's
   double viscosity_decay = 0.1;      // l: relaxation over h / (l c), Morris and Monaghan's
   double viscosity_gain = 20.0;      // k: the source's gain, calibrated on the EOS rung
-  double artificial_stress = 0.3;    // Monaghan epsilon; 0 switches it off
+  // The switch runs: named, and with a linear term to scale below its shock value.
+  bool viscosity_switched() const {
+    return viscosity_switch && viscosity_alpha > 0.0 && viscosity_alpha_min < viscosity_alpha;
+  }
+  double artificial_stress = 0.3;  // Monaghan epsilon; 0 switches it off
   bool xsph = false;
   double xsph_epsilon = 0.5;
   // SPH: first-order kernel-gradient correction (Bonet & Lok) of the stress

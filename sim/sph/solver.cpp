@@ -78,7 +78,7 @@ PairTerms pair_terms(const Scene& sc, int threads, const par::Comm& comm) {
 
 models::ViscositySwitch viscosity_switch(const Scene& sc) {
   const auto& ph = sc.physics;
-  if (!ph.viscosity_switch || !(ph.viscosity_alpha > 0)) return {};
+  if (!ph.viscosity_switched()) return {};
   return {ph.viscosity_alpha_min / ph.viscosity_alpha, ph.viscosity_decay, ph.viscosity_gain};
 }
 
@@ -347,7 +347,7 @@ std::vector<std::string> Solver::effects() const {
   if (sc.physics.failure == FailureKind::damage) e.push_back("damage_failure");
   const PairTerms& terms = impl_->terms;
   if (terms.viscosity.active()) e.push_back("artificial_viscosity");
-  if (terms.viscosity.active() && impl_->visc_switch.active()) e.push_back("viscosity_switch");
+  if (impl_->visc_switch.active()) e.push_back("viscosity_switch");
   if (terms.artificial_stress) e.push_back("artificial_stress");
   if (terms.xsph) e.push_back("xsph");
   if (terms.kernel_correction) e.push_back("kernel_correction");

@@ -62,7 +62,7 @@ struct Particles {
   std::vector<double> eps_p;             // effective plastic strain
   std::vector<double> damage;            // 0 intact, 1 failed
   std::vector<double> temperature;       // K (models/thermal.hpp)
-  std::vector<double> viscosity_scale;   // of alpha and beta (models/viscosity.hpp), 1: full
+  std::vector<double> viscosity_scale;   // of alpha (models/viscosity.hpp), 1: full
   std::vector<std::uint8_t> material;    // 0 projectile, 1 target
   std::vector<double> x0, y0, z0;        // initial position, m
 
