@@ -68,22 +68,22 @@ TEST(SimulateSummary, SaysWhichCpuAndSimdTheTimingsComeFrom) {
 // Sub-cycled, the SPH steps several times per FE step: each throughput counts its own
 // solver's steps over the same loop time.
 TEST(SimulateSummary, ThroughputsCountEachSolversOwnSteps) {
-  const Scene scene = load_scene(fs::path(HVI_DATA_DIR) / "scenes" / "default.toml",
-                                 {"resolution.sph_spacing_m=0.8e-3", "resolution.fe_size_m=2e-3",
-                                  "time.end_s=1e-6", "time.snapshot_interval_s=0",
-                                  "time.fe_subcycling=true"});
+  const Scene scene =
+      load_scene(fs::path(HVI_DATA_DIR) / "scenes" / "default.toml",
+                 {"resolution.sph_spacing_m=0.8e-3", "resolution.fe_size_m=2e-3", "time.end_s=1e-6",
+                  "time.snapshot_interval_s=0", "time.fe_subcycling=true"});
   SimulateOptions o;
-  o.out_dir = fs::temp_directory_path() /
-              ("hvi_simulate_rates_" +
-               std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  o.out_dir =
+      fs::temp_directory_path() /
+      ("hvi_simulate_rates_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
   o.progress = false;
   o.threads = 1;
   const SimulationSummary s = simulate(scene, o);
   fs::remove_all(o.out_dir);
   ASSERT_GT(s.sph_steps, s.fe_steps) << "the scene must sub-cycle";
   ASSERT_GT(s.element_steps_per_s, 0.0);
-  const double expected = static_cast<double>(s.particles * s.sph_steps) /
-                          static_cast<double>(s.elements * s.fe_steps);
+  const double expected =
+      static_cast<double>(s.particles * s.sph_steps) / static_cast<double>(s.elements * s.fe_steps);
   EXPECT_NEAR(s.particle_steps_per_s / s.element_steps_per_s, expected, 1e-12 * expected);
 }
 
