@@ -15,7 +15,8 @@ WorkEstimate estimate_work(const Scene& s) {
   WorkEstimate w;
   const auto& r = s.resolution;
   double c_max = s.target.material.longitudinal_speed_m_s();
-  double dt = std::numeric_limits<double>::infinity();
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  double dt_sph = kNone, dt_fe = kNone;
   if (s.has_projectile()) {
     const double dx = r.sph_spacing_m;
     const auto& p = s.projectile;
@@ -26,15 +27,24 @@ WorkEstimate estimate_work(const Scene& s) {
     const double projectile = p.shape == Shape::sphere ? std::numbers::pi / 6.0 * n * n * n
                                                        : n * n * std::max(1.0, p.thickness_m / dx);
     w.particles = target + projectile;
-    dt = std::min(dt, s.time.cfl * r.smoothing_ratio * dx / (c_max + p.velocity_m_s));
+    dt_sph = s.time.cfl * r.smoothing_ratio * dx / (c_max + p.velocity_m_s);
   }
   if (s.has_far_field()) {
     const double layers = std::max(1, r.fe_layers);
     const double dx_min = std::min(r.fe_size_m, s.target.thickness_m / layers);
     w.elements = (s.target.size_y_m / r.fe_size_m) * (s.target.size_z_m / r.fe_size_m) * layers;
-    dt = std::min(dt, 0.9 * dx_min / (c_max * std::sqrt(3.0)));
+    dt_fe = 0.9 * dx_min / (c_max * std::sqrt(3.0));
   }
-  w.steps = std::isfinite(dt) && dt > 0 ? std::ceil(s.time.end_s / dt) : 0.0;
+  auto steps_of = [&](double dt) {
+    return std::isfinite(dt) && dt > 0 ? std::ceil(s.time.end_s / dt) : 0.0;
+  };
+  if (s.time.fe_subcycling && std::isfinite(dt_sph) && std::isfinite(dt_fe)) {
+    const double driver = s.time.fe_step_fraction * dt_fe;
+    w.steps = w.fe_steps = steps_of(driver);
+    w.sph_steps = steps_of(std::min(dt_sph, driver));
+  } else {
+    w.steps = w.sph_steps = w.fe_steps = steps_of(std::min(dt_sph, dt_fe));
+  }
   return w;
 }
 
@@ -67,13 +77,14 @@ void check_work(const Scene& s, const std::string& scene_file, const WorkBounds&
         fmt::format("the scene needs about {:.2g} particles x {:.2g} steps "
                     "= {:.2g} particle-steps, more than the bound of "
                     "{:.2g} (a day at 3.3e5 a second){}",
-                    w.particles, w.steps, w.particle_steps(), b.particle_steps, advice));
+                    w.particles, w.sph_steps, w.particle_steps(), b.particle_steps, advice));
   if (w.element_steps() > b.element_steps)
-    throw InputError(at + "resolution.fe_size_m",
-                     fmt::format("the scene needs about {:.2g} elements x {:.2g} steps = {:.2g} "
-                                 "element-steps, more than the bound of {:.2g} (a day at 5.9e6 a "
-                                 "second){}",
-                                 w.elements, w.steps, w.element_steps(), b.element_steps, advice));
+    throw InputError(
+        at + "resolution.fe_size_m",
+        fmt::format("the scene needs about {:.2g} elements x {:.2g} steps = {:.2g} "
+                    "element-steps, more than the bound of {:.2g} (a day at 5.9e6 a "
+                    "second){}",
+                    w.elements, w.fe_steps, w.element_steps(), b.element_steps, advice));
 }
 
 }  // namespace hvi::sim

@@ -10,8 +10,10 @@
 // takes the steps as end_s over the smaller of the SPH step (Eq. 14: cfl h /
 // (cL + v), cL the fastest longitudinal speed of the materials, v the impact
 // speed) and the FE step (0.9 of 2 / omega_max of a brick, ~ dx_min / (cL
-// sqrt(3))). Within a factor of ~2 of what a run takes: the bounds are orders
-// of magnitude apart from any scene worth running.
+// sqrt(3))). With time.fe_subcycling the FE steps at time.fe_step_fraction of
+// its step and the SPH at the smaller of its own and that (docs/tie.md), so each
+// solver has its own count. Within a factor of ~2 of what a run takes: the bounds
+// are orders of magnitude apart from any scene worth running.
 #include <string>
 
 #include "sim/scene.hpp"
@@ -21,9 +23,11 @@ namespace hvi::sim {
 struct WorkEstimate {
   double particles = 0.0;
   double elements = 0.0;
-  double steps = 0.0;
-  double particle_steps() const { return particles * steps; }
-  double element_steps() const { return elements * steps; }
+  double steps = 0.0;      // the driver's (summary.json `steps`)
+  double sph_steps = 0.0;  // = steps unless the FE sub-cycles
+  double fe_steps = 0.0;
+  double particle_steps() const { return particles * sph_steps; }
+  double element_steps() const { return elements * fe_steps; }
 };
 
 // Bounds sized for a day of one 2-core machine (the default scene, measured on

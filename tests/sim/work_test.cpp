@@ -1,8 +1,9 @@
 // The work estimate (sim/work.hpp): the bundled scenes pass with room to
 // spare, the default scene's estimate is near what it takes (summary.json of
 // `hvi run data/scenes/default.toml`: 2057 particles in the symmetric quarter,
-// 159856 elements in the quarter, 4295 steps), and runaway scenes are refused
-// by the key that drives them, before anything is allocated.
+// 159856 elements in the quarter; sub-cycled, 4519 SPH steps in 1413 FE steps,
+// single-rate 4267 of each), and runaway scenes are refused by the key that
+// drives them, before anything is allocated.
 #include "sim/work.hpp"
 
 #include <gtest/gtest.h>
@@ -38,8 +39,17 @@ TEST(Work, TheDefaultSceneEstimateIsNearItsRun) {
   EXPECT_GT(w.particles, 4 * 2057 * 0.8);
   EXPECT_LT(w.particles, 4 * 2057 * 1.25);
   EXPECT_NEAR(w.elements, 4 * 159856, 0.25 * 4 * 159856);
-  EXPECT_GT(w.steps, 4295 / 2.0);
-  EXPECT_LT(w.steps, 4295 * 2.0);
+  EXPECT_GT(w.sph_steps, 4519 / 2.0);
+  EXPECT_LT(w.sph_steps, 4519 * 2.0);
+  EXPECT_GT(w.fe_steps, 1413 / 2.0);
+  EXPECT_LT(w.fe_steps, 1413 * 2.0);
+  EXPECT_EQ(w.steps, w.fe_steps);  // the FE's step drives
+  EXPECT_DOUBLE_EQ(w.element_steps(), w.elements * w.fe_steps);
+  const WorkEstimate single =
+      estimate_work(load_scene(scene_path("default"), {"time.fe_subcycling=false"}));
+  EXPECT_GT(single.fe_steps, 4267 / 2.0);
+  EXPECT_LT(single.fe_steps, 4267 * 2.0);
+  EXPECT_EQ(single.sph_steps, single.fe_steps);
 }
 
 void expect_refused(const std::string& override_, const std::string& key) {
