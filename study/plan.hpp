@@ -5,7 +5,8 @@
 //
 // Contract: make_plan reads the finished variants of a study directory (runs/*/variant.json and
 // summary.json, as run_study left them) and fits, by least squares,
-//   wall_s = a P + b E,   P = particles x steps and E = elements x steps of sim::estimate_work
+//   wall_s = a P + b E,   P = particles x SPH steps and E = elements x FE steps of
+//   sim::estimate_work
 // for the variant's scene (a and b >= 0; one term alone when the two cannot be told apart), and,
 // over the study's resolution key h, log(dev) = p log h + c (dev: analysis.hpp's deviation). The
 // candidates are the scene with resolution.sph_spacing_m and resolution.fe_size_m both scaled by
