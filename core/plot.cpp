@@ -302,15 +302,37 @@ void Figure::marker(double x, double y, Marker shape, const cv::Scalar& bgr, int
   const cv::Point c(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
   draw_marker(canvas_, c, shape, bgr, size);
   const int s = size;
+  keep_clear(x, y, size);
   if (!label.empty()) {
     // Up and to the right of the marker; to the left or below where that would
-    // leave the canvas.
+    // leave the canvas. Of those, the first that covers no marker or label drawn
+    // before it (the first if every one does).
     const cv::Size sz = text_size(label, 0.5, 2);
-    cv::Point at = c + cv::Point(s + 4, -s - 2);
-    if (at.x + sz.width > canvas_.cols - 4) at.x = c.x - s - 4 - sz.width;
-    if (at.y - sz.height < 4) at.y = c.y + s + 4 + sz.height;
-    at.x = std::max(at.x, 4);
-    at.y = std::min(at.y, canvas_.rows - 4);
+    auto place = [&](cv::Point at) {
+      if (at.x + sz.width > canvas_.cols - 4) at.x = c.x - s - 4 - sz.width;
+      if (at.y - sz.height < 4) at.y = c.y + s + 4 + sz.height;
+      at.x = std::max(at.x, 4);
+      at.y = std::min(at.y, canvas_.rows - 4);
+      return at;
+    };
+    auto box = [&](cv::Point at) {
+      return cv::Rect(at.x, at.y - sz.height, sz.width, sz.height + 4);
+    };
+    const cv::Point tries[] = {c + cv::Point(s + 4, -s - 2),
+                               c + cv::Point(s + 4, s + 4 + sz.height),
+                               cv::Point(c.x - s - 4 - sz.width, c.y - s - 2),
+                               cv::Point(c.x - s - 4 - sz.width, c.y + s + 4 + sz.height)};
+    cv::Point at = place(tries[0]);
+    for (const cv::Point& t : tries) {
+      const cv::Point spot = place(t);
+      const cv::Rect b = box(spot);
+      if (std::none_of(taken_.begin(), taken_.end(),
+                       [&](const cv::Rect& r) { return (r & b).area() > 0; })) {
+        at = spot;
+        break;
+      }
+    }
+    taken_.push_back(box(at));
     // Light colours get a dark outline, dark ones a white one: both read on
     // white paper and on a dark map.
     if (bgr[0] + bgr[1] + bgr[2] > 600) {
@@ -320,6 +342,13 @@ void Figure::marker(double x, double y, Marker shape, const cv::Scalar& bgr, int
       put_text(canvas_, label, at, 0.5, bgr, 1);
     }
   }
+}
+
+void Figure::keep_clear(double x, double y, int size) {
+  const cv::Point2d p = to_pixel(x, y);
+  const cv::Point c(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+  const cv::Rect own(c.x - size, c.y - size, 2 * size + 1, 2 * size + 1);
+  if (std::find(taken_.begin(), taken_.end(), own) == taken_.end()) taken_.push_back(own);
 }
 
 void Figure::ellipse(double cx, double cy, double a, double b, double angle_rad,

@@ -70,9 +70,12 @@ class Figure {
   // smaller than the figure's range); what falls outside the axes is cut.
   void heat_map(const cv::Mat& values, Range colour_range, int colormap, Range x, Range y);
   // The label is outlined (legible on white and on dark maps) and flips to the
-  // other side of the marker rather than leave the canvas.
+  // other side of the marker rather than leave the canvas, or cover a marker or
+  // label drawn before it (draw the markers first to keep labels off them all).
   void marker(double x, double y, Marker shape, const cv::Scalar& bgr, int size = 9,
               const std::string& label = {});
+  // A marker's place (size as in marker) that later labels keep off.
+  void keep_clear(double x, double y, int size);
   // Ellipse with semi-axes a (along angle_rad from +x) and b, in data units;
   // solid on a white halo, or dashed without one (a second level inside a first).
   void ellipse(double cx, double cy, double a, double b, double angle_rad, const cv::Scalar& bgr,
@@ -113,6 +116,7 @@ class Figure {
   int colormap_ = -1;
   bool frame_drawn_ = false;
   std::vector<LegendEntry> legend_entries_;  // legend_below: drawn by render()
+  std::vector<cv::Rect> taken_;              // markers and their labels, in pixels
 };
 
 // Pictures side by side (same height: shorter ones are padded with white).

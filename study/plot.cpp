@@ -82,6 +82,9 @@ void render_png(const std::filesystem::path& path, const std::vector<Row>& rows,
     if (std::isfinite(x[i])) px.push_back(x[i]), py.push_back(y[i]);
   if (px.size() > 1) fig.line(px, py, cv::Scalar(200, 200, 200), 9);
   if (px.size() == 1) fig.marker(px[0], py[0], plot::Marker::circle, cv::Scalar(200, 200, 200), 16);
+  // Every point's place first, so that no label is put over a point drawn after it.
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (std::isfinite(x[i])) fig.keep_clear(x[i], y[i], 9);
   if (conv.groups.empty()) {
     std::vector<std::size_t> all(rows.size());
     for (std::size_t i = 0; i < rows.size(); ++i) all[i] = i;

@@ -93,6 +93,25 @@ TEST(Plot, MarkerLabelsFlipRatherThanLeaveTheCanvas) {
   EXPECT_EQ(ink(picture, picture.cols - 18, picture.cols, area.y, area.y + area.height), 0);
 }
 
+// A label moves off a place kept clear (a point drawn later) instead of covering it.
+TEST(Plot, MarkerLabelsKeepOffPlacesKeptClear) {
+  auto ink_at_the_kept_place = [](bool keep) {
+    Figure fig({0, 1}, {0, 1}, {});
+    const cv::Rect area = fig.plot_area();
+    // Where the label goes first: up and to the right of the marker.
+    const double kx = 0.4 + 40.0 / area.width, ky = 0.5 + 16.0 / area.height;
+    if (keep) fig.keep_clear(kx, ky, 9);
+    fig.marker(0.4, 0.5, Marker::circle, colour::blue, 9, "a label");
+    const cv::Mat picture = fig.render();
+    const cv::Point2d k = fig.to_pixel(kx, ky);
+    const int x = static_cast<int>(k.x), y = static_cast<int>(k.y);
+    return ink(picture, x - 9, x + 10, y - 9, y + 10);
+  };
+  const int covered = ink_at_the_kept_place(false), kept = ink_at_the_kept_place(true);
+  EXPECT_GT(covered, 20) << "the label's first place is where the test expects it";
+  EXPECT_LT(kept, covered - 20);
+}
+
 TEST(Plot, LegendBelowKeepsThePlotClear) {
   FigureOptions below;
   below.legend_below = true;
