@@ -302,7 +302,7 @@ void Figure::marker(double x, double y, Marker shape, const cv::Scalar& bgr, int
   const cv::Point c(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
   draw_marker(canvas_, c, shape, bgr, size);
   const int s = size;
-  keep_clear(x, y, size);
+  keep_clear(c, size);
   if (!label.empty()) {
     // Up and to the right of the marker; to the left or below where that would
     // leave the canvas. Of those, the first that covers no marker or label drawn
@@ -346,9 +346,12 @@ void Figure::marker(double x, double y, Marker shape, const cv::Scalar& bgr, int
 
 void Figure::keep_clear(double x, double y, int size) {
   const cv::Point2d p = to_pixel(x, y);
-  const cv::Point c(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
-  const cv::Rect own(c.x - size, c.y - size, 2 * size + 1, 2 * size + 1);
-  if (std::find(taken_.begin(), taken_.end(), own) == taken_.end()) taken_.push_back(own);
+  keep_clear(cv::Point(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y))),
+             size);
+}
+
+void Figure::keep_clear(cv::Point centre, int size) {
+  taken_.emplace_back(centre.x - size, centre.y - size, 2 * size + 1, 2 * size + 1);
 }
 
 void Figure::ellipse(double cx, double cy, double a, double b, double angle_rad,

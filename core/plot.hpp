@@ -101,6 +101,7 @@ class Figure {
   bool inside(double x, double y) const;
 
  private:
+  void keep_clear(cv::Point centre, int size);  // in pixels
   void draw_frame();
   void draw_colour_bar();
   cv::Mat legend_strip(int width) const;

@@ -255,7 +255,6 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   }
 
   const auto loop0 = std::chrono::steady_clock::now();
-  const std::size_t steps0 = steps;
   // Sub-cycled, the SPH takes several steps per driver step: each rate counts its own solver's.
   const std::size_t sph_steps0 = model.sph ? model.sph->steps() : 0;
   const std::size_t fe_steps0 = model.fe ? model.fe->steps() : 0;
@@ -330,8 +329,8 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   out.end_time_s = t;
   out.energy_error = std::max(max_drift, drift());
   if (loop_s > 0.0) {
-    const std::size_t sph_steps = model.sph ? model.sph->steps() - sph_steps0 : steps - steps0;
-    const std::size_t fe_steps = model.fe ? model.fe->steps() - fe_steps0 : steps - steps0;
+    const std::size_t sph_steps = model.sph ? model.sph->steps() - sph_steps0 : 0;
+    const std::size_t fe_steps = model.fe ? model.fe->steps() - fe_steps0 : 0;
     out.particle_steps_per_s = static_cast<double>(out.particles * sph_steps) / loop_s;
     out.element_steps_per_s = static_cast<double>(out.elements * fe_steps) / loop_s;
   }
