@@ -39,8 +39,9 @@ Constitutive::Constitutive(const Scene& sc, models::FailureResponse response, in
 }
 
 void Constitutive::predict(const Particles& P, const Rates& R, const Driven& D, double half,
-                           PredictedState& Q) const {
-  std::visit([&](const auto& m) { predict_with(m, P, R, D, half, Q); }, models_);
+                           PredictedState& Q, const std::vector<std::uint8_t>* only) const {
+  const std::uint8_t* flags = only ? only->data() : nullptr;
+  std::visit([&](const auto& m) { predict_with(m, P, R, D, half, Q, flags); }, models_);
 }
 
 void Constitutive::finish(Particles& P, const Rates& R, const Driven& D, double half) {
@@ -49,7 +50,7 @@ void Constitutive::finish(Particles& P, const Rates& R, const Driven& D, double 
 
 template <class M>
 void Constitutive::predict_with(const M& m, const Particles& P, const Rates& R, const Driven& D,
-                                double half, PredictedState& Q) const {
+                                double half, PredictedState& Q, const std::uint8_t* only) const {
   using Str = typename M::strength_type;
   constexpr bool kStr = has_strength_v<Str>;
   constexpr bool kSoft = std::is_same_v<typename M::failure_type, models::CrackSofteningFailure>;
@@ -57,6 +58,7 @@ void Constitutive::predict_with(const M& m, const Particles& P, const Rates& R, 
   const bool as = artificial_stress_.active();
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    if (only && !only[i]) continue;
     const int mat = P.material[i];
     const double hk = D.moves(i) ? 0.0 : half;
     Q.vx[i] = P.vx[i] + hk * R.ax[i];
@@ -112,16 +114,18 @@ void Constitutive::predict_with(const M& m, const Particles& P, const Rates& R, 
   }
 }
 
-void Constitutive::stress_rates(const PredictedState& Q, Rates& R) const {
+void Constitutive::stress_rates(const PredictedState& Q, Rates& R,
+                                const std::vector<std::uint32_t>* only) const {
   if (!has_strength()) return;
-  const std::size_t n = Q.G.size();
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  auto rate = [&](std::size_t i) {
     Sym6 s;
     for (int k = 0; k < 6; ++k) s[k] = Q.S[k][i];
     const Sym6 r = models::jaumann_rate(s, &R.L[9 * i], Q.G[i]);
     for (int k = 0; k < 6; ++k) R.sdot[k][i] = r[k];
-  }
+  };
+  const std::size_t n = only ? only->size() : Q.G.size();
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::size_t k = 0; k < n; ++k) rate(only ? (*only)[k] : k);
 }
 
 template <class M>

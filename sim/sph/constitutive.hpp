@@ -13,6 +13,7 @@
 // A particle the FE drives (Driven) gets no velocity kick of its own. Each loop is one
 // instantiation per model set: no model the scene does not name is evaluated.
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "core/archive.hpp"
@@ -30,9 +31,12 @@ class Constitutive {
   Constitutive(const Scene& scene, models::FailureResponse response, int threads,
                const Particles& particles);
 
+  // only: the particles to predict (flag per particle), or nullptr for all of them.
   void predict(const Particles& particles, const Rates& rates, const Driven& driven, double half,
-               PredictedState& predicted) const;
-  void stress_rates(const PredictedState& predicted, Rates& rates) const;
+               PredictedState& predicted, const std::vector<std::uint8_t>* only = nullptr) const;
+  // only: the particles whose ds/dt to compute, or nullptr for all of them.
+  void stress_rates(const PredictedState& predicted, Rates& rates,
+                    const std::vector<std::uint32_t>* only = nullptr) const;
   void finish(Particles& particles, const Rates& rates, const Driven& driven, double half);
 
   bool has_strength() const { return sph::has_strength(models_); }
@@ -49,7 +53,7 @@ class Constitutive {
  private:
   template <class M>
   void predict_with(const M& m, const Particles& P, const Rates& R, const Driven& D, double half,
-                    PredictedState& Q) const;
+                    PredictedState& Q, const std::uint8_t* only) const;
   template <class M>
   void finish_with(const M& m, Particles& P, const Rates& R, const Driven& D, double half);
 

@@ -3,6 +3,8 @@
 
 #include <omp.h>
 
+#include <algorithm>
+
 #include "sim/models/kernel.hpp"
 #include "sim/sph/pair_kernel.hpp"
 
@@ -48,8 +50,9 @@ void PairPass::pack(const Particles& P, const PredictedState& Q, const Ghosts& G
   const auto& order = C.order();
   for (auto* v : {&vx_, &vy_, &vz_, &m_, &rho_, &c_, &vol_, &vs_}) v->resize(ns);
   for (int c = 0; c < (Str ? 6 : 1); ++c) a_[c].resize(ns), r_[c].resize(ns);
+  const std::size_t first = first_slot_, last = last_slot_;
 #pragma omp parallel for num_threads(terms_.threads) schedule(static)
-  for (std::size_t k = 0; k < ns; ++k) {
+  for (std::size_t k = first; k < last; ++k) {
     const std::size_t s = order[k];
     const std::size_t i = s < n ? s : G.source[s - n];
     double fy = 1.0, fz = 1.0;
@@ -107,32 +110,80 @@ detail::PassContext PairPass::context(const CellList& C, std::size_t n, Rates& R
   return ctx;
 }
 
-// Every particle's rates are written by one thread only, so the schedule can be dynamic (a
-// loaded machine deschedules threads unevenly) and the results still do not depend on it.
-std::pair<std::size_t, std::size_t> PairPass::share(const CellList& C, std::size_t n) {
-  const std::size_t nc = C.occupied_cells();
-  if (terms_.comm.serial()) return {0, nc};
-  // A cell's gather costs about its particles times their neighbours; the neighbours vary
-  // little inside the body, so the particles alone weigh it (ghost slots cost nothing).
+void PairPass::split(const CellList& C, const Ghosts& G, std::size_t n) {
+  const std::size_t nc = C.occupied_cells(), ns = C.slots();
+  pending_ = false;
+  restricted_ = false;
+  first_cell_ = 0, last_cell_ = nc, first_slot_ = 0, last_slot_ = ns;
+  if (terms_.comm.serial()) return;
+  // A cell's gather costs its particles times the slots of its stencil, each of which they
+  // test (ghost particles cost nothing, ghost slots in a stencil as much as any). Counting the
+  // particles alone left the rank with the impact 1.3x the other's gather on the paper scene.
   const CellGrid g = C.grid();
   const auto& order = C.order();
   std::vector<double> weight(nc, 0.0);
-  for (std::size_t c = 0; c < nc; ++c)
-    for (std::size_t k = g.cell_start[c]; k < g.cell_start[c + 1]; ++k)
-      if (order[k] < n) weight[c] += 1.0;
+  for (std::size_t c = 0; c < nc; ++c) {
+    std::size_t real = 0;
+    for (std::size_t k = g.cell_start[c]; k < g.cell_start[c + 1]; ++k) real += order[k] < n;
+    if (real == 0) continue;
+    const auto key = static_cast<std::int64_t>(g.cell_key[c]);
+    const std::int64_t cx = key % g.ncx, cy = (key / g.ncx) % g.ncy, cz = key / (g.ncx * g.ncy);
+    const std::int64_t x0 = std::max<std::int64_t>(cx - 2, 0), x1 = std::min(cx + 2, g.ncx - 1);
+    std::size_t span = 0;
+    for (std::int64_t zz = std::max<std::int64_t>(cz - 2, 0); zz <= std::min(cz + 2, g.ncz - 1);
+         ++zz)
+      for (std::int64_t yy = std::max<std::int64_t>(cy - 2, 0); yy <= std::min(cy + 2, g.ncy - 1);
+           ++yy) {
+        const auto r = g.row(x0, x1, yy, zz);
+        span += r.second - r.first;
+      }
+    weight[c] = static_cast<double>(real) * static_cast<double>(span);
+  }
   cell_bounds_ = par::split_by_weight(weight, terms_.comm.size());
   const auto r = static_cast<std::size_t>(terms_.comm.rank());
-  return {cell_bounds_[r], cell_bounds_[r + 1]};
+  first_cell_ = cell_bounds_[r], last_cell_ = cell_bounds_[r + 1];
+  computed_.clear();
+  for (std::size_t k = g.cell_start[first_cell_]; k < g.cell_start[last_cell_]; ++k)
+    if (order[k] < n) computed_.push_back(order[k]);
+  // The corrected pass's moments read every slot; so does a caller that predicts all.
+  if (terms_.kernel_correction || terms_.predict_all) return;
+  restricted_ = true;
+  reads_.assign(n, 0);
+  if (first_cell_ == last_cell_) {
+    first_slot_ = last_slot_ = 0;
+    return;
+  }
+  // The stencil of the cell of key K (pair_kernel.hpp's stencil_rows) lies within K -+ reach.
+  const auto reach = static_cast<std::uint64_t>(2 * g.ncx * g.ncy + 2 * g.ncx + 2);
+  const std::uint64_t k0 = g.cell_key[first_cell_], k1 = g.cell_key[last_cell_ - 1];
+  const std::uint64_t lo = k0 > reach ? k0 - reach : 0, hi = k1 + reach;
+  const auto* b = std::lower_bound(g.cell_key, g.cell_key + nc, lo);
+  const auto* e = std::upper_bound(b, g.cell_key + nc, hi);
+  first_slot_ = g.cell_start[b - g.cell_key], last_slot_ = g.cell_start[e - g.cell_key];
+  for (std::size_t k = first_slot_; k < last_slot_; ++k) {
+    const std::size_t s = order[k];
+    reads_[s < n ? s : G.source[s - n]] = 1;
+  }
 }
 
-void PairPass::exchange(const CellList& C, std::size_t n, bool strength, bool xsph, Rates& R) {
+void PairPass::exchange(const CellList& C, std::size_t n, bool strength, Rates& R) {
+  if (!pending_) return;
+  exchange_rates(C, n, strength, strength, R);
+  pending_ = false;
+}
+
+void PairPass::exchange_rates(const CellList& C, std::size_t n, bool strength, bool with_sdot,
+                              Rates& R) {
   if (terms_.comm.serial()) return;
+  const bool xsph = terms_.xsph;
   const CellGrid g = C.grid();
   const auto& order = C.order();
   std::vector<double*> one{R.drho.data(), R.ax.data(), R.ay.data(),
                            R.az.data(),   R.de.data(), R.signal.data()};
   if (xsph)
     for (double* f : {R.xsph_x.data(), R.xsph_y.data(), R.xsph_z.data()}) one.push_back(f);
+  if (with_sdot)
+    for (auto& c : R.sdot) one.push_back(c.data());
   const std::size_t width = one.size() + (strength ? 9 : 0);
   // The particles of rank r's cells, in slot order: the layout of its share of the exchange.
   auto for_each_particle = [&](std::size_t r, auto&& f) {
@@ -171,8 +222,7 @@ void PairPass::exchange(const CellList& C, std::size_t n, bool strength, bool xs
 
 template <bool Str, bool AS, bool XS, bool KC>
 void PairPass::gather(const CellList& C, std::size_t n, Rates& R) {
-  const auto range = share(C, n);
-  const std::size_t first = range.first, last = range.second;
+  const std::size_t first = first_cell_, last = last_cell_;
   const detail::PassContext ctx = context(C, n, R);
   const bool simd = detail::have_avx2();
 #pragma omp parallel num_threads(terms_.threads)
@@ -197,14 +247,14 @@ void PairPass::rates(const Particles& P, const PredictedState& Q, const Ghosts& 
     if (terms_.kernel_correction) {
       correct_kernel(Q, G, C, D, R, n);
       gather<true, AS, XS, true>(C, n, R);
-      exchange(C, n, true, XS, R);
+      exchange_rates(C, n, true, false, R);
       rows_cached_ = false;
       apply_correction(Q, R, n);
       return;
     }
   }
   gather<Str, AS, XS, false>(C, n, R);
-  exchange(C, n, Str, XS, R);
+  pending_ = !terms_.comm.serial();
 }
 
 }  // namespace hvi::sim::sph

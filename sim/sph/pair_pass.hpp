@@ -42,6 +42,9 @@ struct PairTerms {
   // The ranks that share the gather (par/comm.hpp): each gathers a contiguous range of the
   // occupied cells, balanced by their particle counts, and the rates are exchanged whole.
   par::Comm comm;
+  // The caller reads the predicted state of every particle (the viscosity switch's update):
+  // the ranks then predict all of them, not only the slots their gather reads.
+  bool predict_all = false;
 };
 
 class PairPass {
@@ -51,9 +54,22 @@ class PairPass {
   PairPass(PairPass&&) noexcept;
   PairPass& operator=(PairPass&&) noexcept;
 
-  // strength: the model set carries a deviatoric stress (6 stress components per slot).
+  // A rate evaluation on several ranks (one rank: everything is this rank's):
+  // 1. split(): this rank's cells, and the slots their gather reads (its cells and the 2 cell
+  //    layers around them, in key order one contiguous range);
+  // 2. the caller predicts the particles of reads() (nullptr: all);
+  // 3. run(): packs those slots and gathers this rank's cells (strength: 6 stress components
+  //    per slot). The kernel-corrected pass, which reads every slot, exchanges and corrects
+  //    there too;
+  // 4. the caller computes ds/dt of the particles of computed() (nullptr: all);
+  // 5. exchange(): every rank's rates, ds/dt included, to every rank.
+  // Each rate is computed by one rank with the operations of a one-rank run: the same bits.
+  void split(const CellList& cells, const Ghosts& ghosts, std::size_t particles);
+  const std::vector<std::uint8_t>* reads() const { return restricted_ ? &reads_ : nullptr; }
   void run(bool strength, const Particles& particles, const PredictedState& predicted,
            const Ghosts& ghosts, const CellList& cells, const Driven& driven, Rates& rates);
+  const std::vector<std::uint32_t>* computed() const { return pending_ ? &computed_ : nullptr; }
+  void exchange(const CellList& cells, std::size_t particles, bool strength, Rates& rates);
 
  private:
   template <bool Str>
@@ -67,10 +83,9 @@ class PairPass {
                       Rates& R, std::size_t n);
   void apply_correction(const PredictedState& Q, Rates& R, std::size_t n);
   detail::PassContext context(const CellList& C, std::size_t n, Rates& R);
-  // This rank's cells [first, second) of the split of the occupied cells between the ranks.
-  std::pair<std::size_t, std::size_t> share(const CellList& C, std::size_t n);
-  // Every rank's rates of its cells' particles, to every rank (strength: L; xsph: xsph_*).
-  void exchange(const CellList& C, std::size_t n, bool strength, bool xsph, Rates& R);
+  // Every rank's rates of its cells' particles, to every rank (strength: L, and sdot when
+  // with_sdot; xsph: xsph_*).
+  void exchange_rates(const CellList& C, std::size_t n, bool strength, bool with_sdot, Rates& R);
 
   PairTerms terms_;
   double inv_w_dx_ = 0.0;
@@ -84,9 +99,15 @@ class PairPass {
   std::vector<std::pair<std::size_t, std::size_t>> row_cache_;
   std::vector<std::uint8_t> row_count_;
   bool rows_cached_ = false;
-  std::vector<detail::Scratch> scratch_;  // per thread, neighbour lists
-  std::vector<std::size_t> cell_bounds_;  // the ranks' cell ranges of the last split
-  std::vector<double> mine_, all_;        // exchange buffers
+  std::vector<detail::Scratch> scratch_;        // per thread, neighbour lists
+  std::vector<std::size_t> cell_bounds_;        // the ranks' cell ranges of the last split
+  std::size_t first_cell_ = 0, last_cell_ = 0;  // this rank's
+  std::size_t first_slot_ = 0, last_slot_ = 0;  // the slots its gather reads
+  bool restricted_ = false;                     // reads_ holds: several ranks, plain pass
+  std::vector<std::uint8_t> reads_;             // per particle: its slot or a ghost is read
+  bool pending_ = false;                        // rates gathered, not yet exchanged
+  std::vector<std::uint32_t> computed_;         // this rank's cells' particles, slot order
+  std::vector<double> mine_, all_;              // exchange buffers
 };
 
 }  // namespace hvi::sim::sph

@@ -73,6 +73,7 @@ PairTerms pair_terms(const Scene& sc, int threads, const par::Comm& comm) {
   t.kernel_correction = sc.physics.kernel_correction;
   t.threads = threads;
   t.comm = comm;
+  t.predict_all = sc.physics.viscosity_switched();  // its update reads every particle's c
   return t;
 }
 
@@ -132,15 +133,19 @@ class Solver::Impl {
   double dt_stable = 0.0;
 
   // Rates at the current positions and the state predicted `half` ahead.
+  // On several ranks each predicts and gathers its share (pair_pass.hpp's steps 1-5).
   void evaluate(double half) {
-    constitutive.predict(P, rates, driven, half, predicted);
     ghosts.clear();
     mirrors.add_ghosts(P, 2.0 * h, ghosts);
     if (const auto escaped = cells.build(P, ghosts, h))
       detail::fail_particle(P, nsteps + 1, escaped->particle, "position (escaped the domain)",
                             escaped->distance);
-    pairs.run(constitutive.has_strength(), P, predicted, ghosts, cells, driven, rates);
-    constitutive.stress_rates(predicted, rates);
+    pairs.split(cells, ghosts, P.size());
+    constitutive.predict(P, rates, driven, half, predicted, pairs.reads());
+    const bool strength = constitutive.has_strength();
+    pairs.run(strength, P, predicted, ghosts, cells, driven, rates);
+    constitutive.stress_rates(predicted, rates, pairs.computed());
+    pairs.exchange(cells, P.size(), strength, rates);
     double smax = 0.0;
     for (double v : rates.signal) smax = std::max(smax, v);
     dt_stable = smax > 0 ? cfl * h / smax : std::numeric_limits<double>::infinity();

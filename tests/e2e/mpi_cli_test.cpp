@@ -84,6 +84,28 @@ TEST_F(MpiCli, RunIsBitIdenticalOnOneTwoAndThreeRanks) {
   EXPECT_FALSE(fs::exists(two / "checkpoint.h5"));
 }
 
+// Two ranks predict and pack only the slots their cells' gather reads, unless the pass reads
+// every slot (the kernel correction's moments) or the caller reads every particle's predicted
+// state (the viscosity switch's update): both of those on 2 ranks against 1.
+TEST_F(MpiCli, CorrectedAndSwitchedPassesAreBitIdenticalOnTwoRanks) {
+  std::string shorter = sets_;  // `simulate` draws no scalograms
+  shorter.erase(shorter.find(" --no-scalograms"), 16);
+  shorter.replace(shorter.find("time.end_s=20e-6"), 16, "time.end_s=6e-6");
+  for (const std::string physics :
+       {" --set physics.kernel_correction=true",
+        " --set physics.viscosity_switch=\"morris_monaghan\" --set physics.viscosity_alpha=2"
+        " --set physics.viscosity_alpha_min=1"}) {
+    const fs::path one = dir_ / "one", two = dir_ / "two";
+    fs::remove_all(one), fs::remove_all(two);
+    ASSERT_EQ(run("simulate " + scene_ + shorter + physics + " --out " + one.string()).code, 0)
+        << physics;
+    const Result r = mpirun(2, "simulate " + scene_ + shorter + physics + " --out " + two.string());
+    ASSERT_EQ(r.code, 0) << physics << ": " << r.err;
+    EXPECT_EQ(slurp(one / "gauges.h5"), slurp(two / "gauges.h5")) << physics;
+    EXPECT_EQ(comparable_across_ranks(one), comparable_across_ranks(two)) << physics;
+  }
+}
+
 TEST_F(MpiCli, CheckpointOfOneRankContinuesOnTwo) {
   const fs::path whole = dir_ / "whole", parts = dir_ / "parts";
   ASSERT_EQ(run("run " + scene_ + sets_ + " --out " + whole.string()).code, 0);

@@ -13,6 +13,9 @@
 //   with Monaghan viscosity conserves to ~1e-3 on these problems, see the printout);
 // - no particle crosses a symmetry plane, and no projectile particle passes unhit (one more
 //   than 2h past the plate's front face, the kernel's reach, still has its initial velocity).
+// Every case runs at the ladder's CFL number (0.3) and at the largest that a bundled scene
+// uses (kScenesCfl; HardCaseCfl.CoversEveryBundledScene keeps the scenes at or below it), so
+// a scene's time step is one whose hard cases have been seen to stay stable.
 // Small coarse problems (~2000 particles, 0.1 mm spacing, quarter or half symmetry):
 // the whole file runs in about a minute in a release build; the sanitizer build runs
 // only the first 0.3 us of each case (the instability shows early, if it is there).
@@ -22,6 +25,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <ostream>
 #include <string>
@@ -30,7 +34,9 @@
 
 #include "core/error.hpp"
 #include "core/material.hpp"
+#include "sim/scene.hpp"
 #include "sim/sph/solver.hpp"
+#include "tests/release_only.hpp"
 #include "tests/sim/model_swap.hpp"
 #include "tests/sim/sphere_scene.hpp"
 
@@ -45,12 +51,17 @@ struct HardCase {
   double diameter_m;   // sphere
   double thickness_m;  // plate
   bool kernel_correction = false;
+  double cfl = 0.3;
 };
 
 // gtest names a case by its text, not its bytes.
 void PrintTo(const HardCase& c, std::ostream* os) {
-  *os << c.name;
+  *os << c.name << ", CFL " << c.cfl;
 }
+
+constexpr double kLadderCfl = 0.3;
+// The largest time.cfl of a bundled scene (data/scenes/normal.toml and oblique.toml).
+constexpr double kScenesCfl = 0.6;
 
 constexpr double kSpacing = 1e-4;
 constexpr double kRegion = 0.003;
@@ -69,6 +80,7 @@ Scene hard_scene(const HardCase& c) {
   // An oblique impact comes in the x-z plane: only y = 0 is a symmetry plane.
   sc.physics.symmetry_z = c.angle_deg == 0.0;
   sc.physics.kernel_correction = c.kernel_correction;
+  sc.time.cfl = c.cfl;
   return hvi::sim::testing::apply_model_swap(sc);
 }
 
@@ -135,6 +147,7 @@ class SphHardCase : public ::testing::TestWithParam<HardCase> {};
 
 TEST_P(SphHardCase, StaysPhysicalFor2us) {
   const HardCase& c = GetParam();
+  if (c.cfl != kLadderCfl) HVI_RELEASE_ONLY("the same code paths as at CFL 0.3, in fewer steps");
   const Scene sc = hard_scene(c);
   sph::Solver s(sc);
   const double dx = s.spacing();
@@ -164,9 +177,9 @@ TEST_P(SphHardCase, StaysPhysicalFor2us) {
   }
   const auto& P = s.particles();
   std::printf(
-      "%s: %zu particles, %zu steps to %.2f us, energy error %.2e, min spacing %.3f dx, min e "
-      "%.3g J/kg, min T %.0f K\n",
-      c.name, P.size(), steps, s.time() * 1e6, worst_energy, worst_spacing / dx,
+      "%s, CFL %.2g: %zu particles, %zu steps to %.2f us, energy error %.2e, min spacing %.3f "
+      "dx, min e %.3g J/kg, min T %.0f K\n",
+      c.name, c.cfl, P.size(), steps, s.time() * 1e6, worst_energy, worst_spacing / dx,
       at_worst.min_energy, at_worst.min_temperature);
   EXPECT_GT(worst_spacing, kMinSpacingFraction * dx) << c.name;
   EXPECT_LT(worst_energy, kEnergyBound) << c.name;
@@ -186,23 +199,44 @@ TEST_P(SphHardCase, StaysPhysicalFor2us) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Impacts, SphHardCase,
-    ::testing::Values(HardCase{"1 km/s", 1000, 0, 0.001, 0.0008},
-                      HardCase{"8 km/s", 8000, 0, 0.001, 0.0008},
-                      HardCase{"12 km/s", 12000, 0, 0.001, 0.0008},
-                      HardCase{"20 km/s", 20000, 0, 0.001, 0.0008},
-                      HardCase{"12 km/s, kernel correction", 12000, 0, 0.001, 0.0008, true},
-                      HardCase{"45 degrees", 6000, 45, 0.0008, 0.0008},
-                      HardCase{"85 degrees", 6000, 85, 0.0008, 0.0008},
-                      HardCase{"1.5-spacing projectile", 6000, 0, 0.00015, 0.0008},
-                      HardCase{"one-layer plate", 6000, 0, 0.0006, 0.0001}),
-    [](const ::testing::TestParamInfo<HardCase>& i) {
-      std::string n;
-      for (const char ch : std::string(i.param.name))
-        if (std::isalnum(static_cast<unsigned char>(ch))) n += ch;
-      return n;
-    });
+std::vector<HardCase> hard_cases(double cfl) {
+  std::vector<HardCase> cases{HardCase{"1 km/s", 1000, 0, 0.001, 0.0008},
+                              HardCase{"8 km/s", 8000, 0, 0.001, 0.0008},
+                              HardCase{"12 km/s", 12000, 0, 0.001, 0.0008},
+                              HardCase{"20 km/s", 20000, 0, 0.001, 0.0008},
+                              HardCase{"12 km/s, kernel correction", 12000, 0, 0.001, 0.0008, true},
+                              HardCase{"45 degrees", 6000, 45, 0.0008, 0.0008},
+                              HardCase{"85 degrees", 6000, 85, 0.0008, 0.0008},
+                              HardCase{"1.5-spacing projectile", 6000, 0, 0.00015, 0.0008},
+                              HardCase{"one-layer plate", 6000, 0, 0.0006, 0.0001}};
+  for (auto& c : cases) c.cfl = cfl;
+  return cases;
+}
+
+std::string case_name(const ::testing::TestParamInfo<HardCase>& i) {
+  std::string n;
+  for (const char ch : std::string(i.param.name))
+    if (std::isalnum(static_cast<unsigned char>(ch))) n += ch;
+  return n;
+}
+
+INSTANTIATE_TEST_SUITE_P(Impacts, SphHardCase, ::testing::ValuesIn(hard_cases(kLadderCfl)),
+                         case_name);
+INSTANTIATE_TEST_SUITE_P(ImpactsAtTheScenesCfl, SphHardCase,
+                         ::testing::ValuesIn(hard_cases(kScenesCfl)), case_name);
+
+// A bundled scene may not take a larger step than the hard cases were run with.
+TEST(HardCaseCfl, CoversEveryBundledScene) {
+  const auto dir = std::filesystem::path(HVI_DATA_DIR) / "scenes";
+  int scenes = 0;
+  for (const auto& f : std::filesystem::directory_iterator(dir)) {
+    if (f.path().extension() != ".toml") continue;
+    const Scene sc = load_scene(f.path());
+    EXPECT_LE(sc.time.cfl, kScenesCfl) << f.path().filename();
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 3);
+}
 
 }  // namespace
 
