@@ -166,4 +166,23 @@ std::vector<std::size_t> split_by_weight(std::span<const double> weights, int pa
   return bounds;
 }
 
+std::vector<std::size_t> split_by_shares(std::span<const double> weights,
+                                         std::span<const double> shares) {
+  const std::size_t p = shares.size();
+  if (p < 1) throw std::invalid_argument("split_by_shares: at least one share");
+  std::vector<std::size_t> bounds(p + 1, weights.size());
+  bounds[0] = 0;
+  double total = 0.0;
+  for (double w : weights) total += w;
+  // Range r - 1 ends at the first item where the running sum has reached the shares up to it,
+  // of the total (a zero share: an empty range).
+  double running = 0.0, upto = shares[0];
+  std::size_t r = 1;
+  for (std::size_t i = 0; i < weights.size() && r < p; ++i) {
+    while (r < p && running >= total * upto) bounds[r] = i, upto += shares[r++];
+    running += weights[i];
+  }
+  return bounds;
+}
+
 }  // namespace hvi::par

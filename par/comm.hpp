@@ -69,5 +69,9 @@ class Session {
 // nearly equal weight: range r is [bounds[r], bounds[r + 1]). Deterministic, so every rank
 // computes the same split from the same weights.
 std::vector<std::size_t> split_by_weight(std::span<const double> weights, int parts);
+// The same with range r taking shares[r] of the total (shares >= 0, summing to about 1; the
+// last range takes what is left).
+std::vector<std::size_t> split_by_shares(std::span<const double> weights,
+                                         std::span<const double> shares);
 
 }  // namespace hvi::par

@@ -4,6 +4,8 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
+#include <limits>
 
 #include "sim/models/kernel.hpp"
 #include "sim/sph/pair_kernel.hpp"
@@ -139,7 +141,7 @@ void PairPass::split(const CellList& C, const Ghosts& G, std::size_t n) {
       }
     weight[c] = static_cast<double>(real) * static_cast<double>(span);
   }
-  cell_bounds_ = par::split_by_weight(weight, terms_.comm.size());
+  balance(g, weight);
   const auto r = static_cast<std::size_t>(terms_.comm.rank());
   first_cell_ = cell_bounds_[r], last_cell_ = cell_bounds_[r + 1];
   computed_.clear();
@@ -166,6 +168,52 @@ void PairPass::split(const CellList& C, const Ghosts& G, std::size_t n) {
   }
 }
 
+// The weights alone balance the gathers only as far as they predict their cost, and ranks
+// differ in more than their gathers (rank 0 writes the outputs). So once every rank has timed a
+// step, a cell's cost is its weight times the gather time per weight of the rank whose range
+// held its key, and each rank's share of the total is set so that its gather and the rest of
+// its step (time since the last exchange less the gather) end together. Timings are halved into
+// the last ones' (noise), and travel with the rates: every rank computes the same split. The
+// split does not change any rate, only which rank computes it.
+void PairPass::balance(const CellGrid& g, const std::vector<double>& weight) {
+  const std::size_t nc = weight.size();
+  const auto ranks = static_cast<std::size_t>(terms_.comm.size());
+  std::vector<double> cost = weight, shares(ranks, 1.0 / static_cast<double>(ranks));
+  if (balanced_) {
+    double all_gather = 0.0, all_weight = 0.0;
+    for (std::size_t r = 0; r < ranks; ++r) all_gather += gather_s_[r], all_weight += weight_of_[r];
+    const double mean = all_weight > 0.0 ? all_gather / all_weight : 0.0;
+    std::vector<double> density(ranks, mean);
+    for (std::size_t r = 0; r < ranks; ++r)
+      if (weight_of_[r] > 0.0 && gather_s_[r] > 0.0) density[r] = gather_s_[r] / weight_of_[r];
+    double total = 0.0;
+    for (std::size_t c = 0; c < nc; ++c) {
+      const auto at = std::upper_bound(first_key_.begin(), first_key_.end(), g.cell_key[c]);
+      const auto r =
+          at == first_key_.begin() ? 0 : static_cast<std::size_t>(at - first_key_.begin() - 1);
+      cost[c] = weight[c] * density[r];
+      total += cost[c];
+    }
+    double rest = 0.0;
+    for (std::size_t r = 0; r < ranks; ++r) rest += std::max(busy_s_[r] - gather_s_[r], 0.0);
+    const double end = (rest + total) / static_cast<double>(ranks);
+    double sum = 0.0;
+    for (std::size_t r = 0; r < ranks; ++r)
+      sum += shares[r] = std::max(end - std::max(busy_s_[r] - gather_s_[r], 0.0), 0.0);
+    if (sum > 0.0 && total > 0.0)
+      for (auto& x : shares) x /= sum;
+    else
+      cost = weight, std::fill(shares.begin(), shares.end(), 1.0 / static_cast<double>(ranks));
+  }
+  cell_bounds_ = par::split_by_shares(cost, shares);
+  first_key_.assign(ranks, std::numeric_limits<std::uint64_t>::max());
+  weight_of_.assign(ranks, 0.0);
+  for (std::size_t r = 0; r < ranks; ++r) {
+    if (cell_bounds_[r] < nc) first_key_[r] = g.cell_key[cell_bounds_[r]];
+    for (std::size_t c = cell_bounds_[r]; c < cell_bounds_[r + 1]; ++c) weight_of_[r] += weight[c];
+  }
+}
+
 void PairPass::exchange(const CellList& C, std::size_t n, bool strength, Rates& R) {
   if (!pending_) return;
   exchange_rates(C, n, strength, strength, R);
@@ -175,6 +223,9 @@ void PairPass::exchange(const CellList& C, std::size_t n, bool strength, Rates& 
 void PairPass::exchange_rates(const CellList& C, std::size_t n, bool strength, bool with_sdot,
                               Rates& R) {
   if (terms_.comm.serial()) return;
+  using clock = std::chrono::steady_clock;
+  const double busy =
+      timed_ ? std::chrono::duration<double>(clock::now() - exchanged_at_).count() : 0.0;
   const bool xsph = terms_.xsph;
   const CellGrid g = C.grid();
   const auto& order = C.order();
@@ -193,7 +244,8 @@ void PairPass::exchange_rates(const CellList& C, std::size_t n, bool strength, b
   const auto ranks = static_cast<std::size_t>(terms_.comm.size());
   std::vector<std::size_t> counts(ranks, 0);
   for (std::size_t r = 0; r < ranks; ++r) for_each_particle(r, [&](std::size_t) { ++counts[r]; });
-  for (auto& c : counts) c *= width;
+  // Each rank's block ends with its two timings (balance()).
+  for (auto& c : counts) c = c * width + 2;
   const auto me = static_cast<std::size_t>(terms_.comm.rank());
   mine_.resize(counts[me]);
   std::size_t q = 0;
@@ -202,26 +254,36 @@ void PairPass::exchange_rates(const CellList& C, std::size_t n, bool strength, b
     if (strength)
       for (int c = 0; c < 9; ++c) mine_[q++] = R.L[9 * i + static_cast<std::size_t>(c)];
   });
+  mine_[q++] = busy, mine_[q++] = gather_time_s_;
   std::size_t total = 0;
   for (auto c : counts) total += c;
   all_.resize(total);
   terms_.comm.allgatherv(mine_, counts, all_);
+  exchanged_at_ = clock::now(), timed_ = true;
   q = 0;
+  bool every_rank_timed = true;
+  busy_s_.resize(ranks), gather_s_.resize(ranks);
   for (std::size_t r = 0; r < ranks; ++r) {
     if (r == me) {
-      q += counts[r];
-      continue;
+      q += counts[r] - 2;
+    } else {
+      for_each_particle(r, [&](std::size_t i) {
+        for (double* f : one) f[i] = all_[q++];
+        if (strength)
+          for (int c = 0; c < 9; ++c) R.L[9 * i + static_cast<std::size_t>(c)] = all_[q++];
+      });
     }
-    for_each_particle(r, [&](std::size_t i) {
-      for (double* f : one) f[i] = all_[q++];
-      if (strength)
-        for (int c = 0; c < 9; ++c) R.L[9 * i + static_cast<std::size_t>(c)] = all_[q++];
-    });
+    const double b = all_[q++], gt = all_[q++];
+    every_rank_timed = every_rank_timed && b > 0.0;
+    busy_s_[r] = balanced_ ? 0.5 * (busy_s_[r] + b) : b;
+    gather_s_[r] = balanced_ ? 0.5 * (gather_s_[r] + gt) : gt;
   }
+  balanced_ = every_rank_timed;
 }
 
 template <bool Str, bool AS, bool XS, bool KC>
 void PairPass::gather(const CellList& C, std::size_t n, Rates& R) {
+  const auto start = std::chrono::steady_clock::now();
   const std::size_t first = first_cell_, last = last_cell_;
   const detail::PassContext ctx = context(C, n, R);
   const bool simd = detail::have_avx2();
@@ -236,6 +298,7 @@ void PairPass::gather(const CellList& C, std::size_t n, Rates& R) {
         detail::gather_cell_base<Str, AS, XS, KC>(ctx, c, nb);
     }
   }
+  gather_time_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 // The pass the scene names: corrected (strength models only) or plain.

@@ -12,6 +12,7 @@
 // M_i, B_i = M_i^-1, the stress term through C_i = sigma_i / rho_i^2 B_i, then L <- L B and
 // drho = -rho tr(L B). Results do not depend on the thread count.
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -86,6 +87,8 @@ class PairPass {
   // Every rank's rates of its cells' particles, to every rank (strength: L, and sdot when
   // with_sdot; xsph: xsph_*).
   void exchange_rates(const CellList& C, std::size_t n, bool strength, bool with_sdot, Rates& R);
+  // cell_bounds_ from the cells' weights and the ranks' last timings.
+  void balance(const CellGrid& g, const std::vector<double>& weight);
 
   PairTerms terms_;
   double inv_w_dx_ = 0.0;
@@ -108,6 +111,14 @@ class PairPass {
   bool pending_ = false;                        // rates gathered, not yet exchanged
   std::vector<std::uint32_t> computed_;         // this rank's cells' particles, slot order
   std::vector<double> mine_, all_;              // exchange buffers
+  // balance(): per rank, the last step's time between exchanges and its gather's (smoothed),
+  // the first cell key and the weight of its cells at the last split.
+  std::vector<double> busy_s_, gather_s_, weight_of_;
+  std::vector<std::uint64_t> first_key_;
+  double gather_time_s_ = 0.0;  // this rank's last gather
+  std::chrono::steady_clock::time_point exchanged_at_{};
+  bool timed_ = false;     // exchanged_at_ holds
+  bool balanced_ = false;  // busy_s_ and gather_s_ hold every rank's timings
 };
 
 }  // namespace hvi::sim::sph

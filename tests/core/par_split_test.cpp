@@ -24,6 +24,16 @@ TEST(ParSplit, HeavyItemsGetFewerNeighbours) {
   EXPECT_EQ(b[2], 8u);
 }
 
+TEST(ParSplit, SharesSetEachRangesPartOfTheTotal) {
+  const std::vector<double> w(12, 1.0);
+  const std::vector<double> quarter_rest{0.25, 0.75};
+  EXPECT_EQ(split_by_shares(w, quarter_rest), (std::vector<std::size_t>{0, 3, 12}));
+  const std::vector<double> thirds{1.0 / 3, 1.0 / 3, 1.0 / 3};
+  EXPECT_EQ(split_by_shares(w, thirds), (std::vector<std::size_t>{0, 4, 8, 12}));
+  const std::vector<double> none_first{0.0, 0.5, 0.5};
+  EXPECT_EQ(split_by_shares(w, none_first), (std::vector<std::size_t>{0, 0, 6, 12}));
+}
+
 TEST(ParSplit, RangesCoverEveryItemOnceAndAreOrdered) {
   std::vector<double> w;
   for (int i = 0; i < 101; ++i) w.push_back(1.0 + (i % 7));
