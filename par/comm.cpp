@@ -1,5 +1,6 @@
 #include "par/comm.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -170,6 +171,9 @@ std::vector<std::size_t> split_by_shares(std::span<const double> weights,
                                          std::span<const double> shares) {
   const std::size_t p = shares.size();
   if (p < 1) throw std::invalid_argument("split_by_shares: at least one share");
+  for (double x : shares)
+    if (!(x >= 0.0) || !std::isfinite(x))
+      throw std::invalid_argument("split_by_shares: shares must be finite and >= 0");
   std::vector<std::size_t> bounds(p + 1, weights.size());
   bounds[0] = 0;
   double total = 0.0;

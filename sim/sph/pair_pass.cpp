@@ -118,29 +118,17 @@ void PairPass::split(const CellList& C, const Ghosts& G, std::size_t n) {
   restricted_ = false;
   first_cell_ = 0, last_cell_ = nc, first_slot_ = 0, last_slot_ = ns;
   if (terms_.comm.serial()) return;
-  // A cell's gather costs its particles times the slots of its stencil, each of which they
-  // test (ghost particles cost nothing, ghost slots in a stencil as much as any). Counting the
-  // particles alone left the rank with the impact 1.3x the other's gather on the paper scene.
+  split_at_ = std::chrono::steady_clock::now();
+  // A cell's gather costs about its particles times their neighbours. The particles weigh it
+  // (ghost slots cost nothing); balance() learns the rest from the ranks' timings. (Weighing by
+  // the stencil's slots as well cost 25 row searches a cell, too slow once debris spreads the
+  // grid thin.)
   const CellGrid g = C.grid();
   const auto& order = C.order();
   std::vector<double> weight(nc, 0.0);
-  for (std::size_t c = 0; c < nc; ++c) {
-    std::size_t real = 0;
-    for (std::size_t k = g.cell_start[c]; k < g.cell_start[c + 1]; ++k) real += order[k] < n;
-    if (real == 0) continue;
-    const auto key = static_cast<std::int64_t>(g.cell_key[c]);
-    const std::int64_t cx = key % g.ncx, cy = (key / g.ncx) % g.ncy, cz = key / (g.ncx * g.ncy);
-    const std::int64_t x0 = std::max<std::int64_t>(cx - 2, 0), x1 = std::min(cx + 2, g.ncx - 1);
-    std::size_t span = 0;
-    for (std::int64_t zz = std::max<std::int64_t>(cz - 2, 0); zz <= std::min(cz + 2, g.ncz - 1);
-         ++zz)
-      for (std::int64_t yy = std::max<std::int64_t>(cy - 2, 0); yy <= std::min(cy + 2, g.ncy - 1);
-           ++yy) {
-        const auto r = g.row(x0, x1, yy, zz);
-        span += r.second - r.first;
-      }
-    weight[c] = static_cast<double>(real) * static_cast<double>(span);
-  }
+  for (std::size_t c = 0; c < nc; ++c)
+    for (std::size_t k = g.cell_start[c]; k < g.cell_start[c + 1]; ++k)
+      if (order[k] < n) weight[c] += 1.0;
   balance(g, weight);
   const auto r = static_cast<std::size_t>(terms_.comm.rank());
   first_cell_ = cell_bounds_[r], last_cell_ = cell_bounds_[r + 1];
@@ -168,12 +156,14 @@ void PairPass::split(const CellList& C, const Ghosts& G, std::size_t n) {
   }
 }
 
-// The weights alone balance the gathers only as far as they predict their cost, and ranks
-// differ in more than their gathers (rank 0 writes the outputs). So once every rank has timed a
-// step, a cell's cost is its weight times the gather time per weight of the rank whose range
-// held its key, and each rank's share of the total is set so that its gather and the rest of
-// its step (time since the last exchange less the gather) end together. Timings are halved into
-// the last ones' (noise), and travel with the rates: every rank computes the same split. The
+// The weights alone balance the gathers only as far as they predict their cost, and a rank's
+// share of the rate evaluation is more than its gather (its predict and pack reach 2 cell layers
+// past its cells). So once every rank has timed a step, a cell's cost is its weight times the
+// gather time per weight of the rank whose range held its key, and each rank's share of the
+// total is set so that its gather and the rest of its evaluation (split() to the exchange, less
+// the gather) end together. Work outside the evaluation (the FE, rank 0's outputs) is not
+// timed: the other collectives would time the waits for it too. Timings are halved into the
+// last ones' (noise) and travel with the rates, so every rank computes the same split. The
 // split does not change any rate, only which rank computes it.
 void PairPass::balance(const CellGrid& g, const std::vector<double>& weight) {
   const std::size_t nc = weight.size();
@@ -223,9 +213,8 @@ void PairPass::exchange(const CellList& C, std::size_t n, bool strength, Rates& 
 void PairPass::exchange_rates(const CellList& C, std::size_t n, bool strength, bool with_sdot,
                               Rates& R) {
   if (terms_.comm.serial()) return;
-  using clock = std::chrono::steady_clock;
   const double busy =
-      timed_ ? std::chrono::duration<double>(clock::now() - exchanged_at_).count() : 0.0;
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - split_at_).count();
   const bool xsph = terms_.xsph;
   const CellGrid g = C.grid();
   const auto& order = C.order();
@@ -259,7 +248,6 @@ void PairPass::exchange_rates(const CellList& C, std::size_t n, bool strength, b
   for (auto c : counts) total += c;
   all_.resize(total);
   terms_.comm.allgatherv(mine_, counts, all_);
-  exchanged_at_ = clock::now(), timed_ = true;
   q = 0;
   bool every_rank_timed = true;
   busy_s_.resize(ranks), gather_s_.resize(ranks);

@@ -3,14 +3,15 @@
 // (docs/sph.md), the velocity gradient, the XSPH correction and the CFL signal speed, gathered
 // per particle over the cell list (the loop itself is pair_kernel.hpp).
 //
-// Contract: run() reads the predicted state, the ghosts and the cell list of the same
-// positions, and overwrites every rate of every real particle (Rates, fields.hpp; sdot is left
-// to the constitutive update). Packing copies each slot's neighbour data (mirrored for a ghost
-// by its signs, ghosts.hpp) into sorted structure-of-arrays. Which terms run is fixed at
-// construction from the scene: artificial stress and XSPH only when named, and with
-// physics.kernel_correction the corrected pass (kernel_correction.cpp): kernel moments
-// M_i, B_i = M_i^-1, the stress term through C_i = sigma_i / rho_i^2 B_i, then L <- L B and
-// drho = -rho tr(L B). Results do not depend on the thread count.
+// Contract: split() and run() read the ghosts and the cell list of the same positions, run()
+// the predicted state of the particles reads() names, and after exchange() every rate of every
+// real particle is overwritten (Rates, fields.hpp; sdot is the constitutive update's, and on
+// several ranks it is exchanged with the rest; one rank: run() writes them all). Packing copies
+// each slot's neighbour data (mirrored for a ghost by its signs, ghosts.hpp) into sorted
+// structure-of-arrays. Which terms run is fixed at construction from the scene: artificial stress
+// and XSPH only when named, and with physics.kernel_correction the corrected pass
+// (kernel_correction.cpp): kernel moments M_i, B_i = M_i^-1, the stress term through C_i = sigma_i
+// / rho_i^2 B_i, then L <- L B and drho = -rho tr(L B). Results do not depend on the thread count.
 #include <array>
 #include <chrono>
 #include <cstdint>
@@ -41,7 +42,8 @@ struct PairTerms {
   bool kernel_correction = false;  // strength models only
   int threads = 1;
   // The ranks that share the gather (par/comm.hpp): each gathers a contiguous range of the
-  // occupied cells, balanced by their particle counts, and the rates are exchanged whole.
+  // occupied cells, balanced by their cost (PairPass::balance), and the rates are exchanged
+  // whole.
   par::Comm comm;
   // The caller reads the predicted state of every particle (the viscosity switch's update):
   // the ranks then predict all of them, not only the slots their gather reads.
@@ -111,13 +113,13 @@ class PairPass {
   bool pending_ = false;                        // rates gathered, not yet exchanged
   std::vector<std::uint32_t> computed_;         // this rank's cells' particles, slot order
   std::vector<double> mine_, all_;              // exchange buffers
-  // balance(): per rank, the last step's time between exchanges and its gather's (smoothed),
+  // balance(): per rank, the last step's time from split() to the exchange and its gather's
+  // (smoothed),
   // the first cell key and the weight of its cells at the last split.
   std::vector<double> busy_s_, gather_s_, weight_of_;
   std::vector<std::uint64_t> first_key_;
   double gather_time_s_ = 0.0;  // this rank's last gather
-  std::chrono::steady_clock::time_point exchanged_at_{};
-  bool timed_ = false;     // exchanged_at_ holds
+  std::chrono::steady_clock::time_point split_at_{};
   bool balanced_ = false;  // busy_s_ and gather_s_ hold every rank's timings
 };
 

@@ -2,6 +2,8 @@
 // Comm that serial runs use.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "par/comm.hpp"
@@ -32,6 +34,14 @@ TEST(ParSplit, SharesSetEachRangesPartOfTheTotal) {
   EXPECT_EQ(split_by_shares(w, thirds), (std::vector<std::size_t>{0, 4, 8, 12}));
   const std::vector<double> none_first{0.0, 0.5, 0.5};
   EXPECT_EQ(split_by_shares(w, none_first), (std::vector<std::size_t>{0, 0, 6, 12}));
+  const std::vector<double> none_last{0.5, 0.5, 0.0};
+  EXPECT_EQ(split_by_shares(w, none_last), (std::vector<std::size_t>{0, 6, 12, 12}));
+  // No weight at all: every range but the last is empty, and every item is still in one.
+  const std::vector<double> zero(5, 0.0), halves{0.5, 0.5};
+  EXPECT_EQ(split_by_shares(zero, halves), (std::vector<std::size_t>{0, 0, 5}));
+  const std::vector<double> negative{1.5, -0.5}, nan{0.5, std::nan("")};
+  EXPECT_THROW(split_by_shares(w, negative), std::invalid_argument);
+  EXPECT_THROW(split_by_shares(w, nan), std::invalid_argument);
 }
 
 TEST(ParSplit, RangesCoverEveryItemOnceAndAreOrdered) {

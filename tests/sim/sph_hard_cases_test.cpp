@@ -17,8 +17,8 @@
 // uses (kScenesCfl; HardCaseCfl.CoversEveryBundledScene keeps the scenes at or below it), so
 // a scene's time step is one whose hard cases have been seen to stay stable.
 // Small coarse problems (~2000 particles, 0.1 mm spacing, quarter or half symmetry):
-// the whole file runs in about a minute in a release build; the sanitizer build runs
-// only the first 0.3 us of each case (the instability shows early, if it is there).
+// the whole file runs in about a minute in a release build. The sanitizer build runs the CFL 0.3
+// cases for the whole 2 us too (at 0.3 us a grazing projectile was still arriving).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -65,11 +65,7 @@ constexpr double kScenesCfl = 0.6;
 
 constexpr double kSpacing = 1e-4;
 constexpr double kRegion = 0.003;
-#if defined(__SANITIZE_ADDRESS__)
 constexpr double kEndTime = 2e-6;
-#else
-constexpr double kEndTime = 2e-6;
-#endif
 constexpr double kEnergyBound = 0.02;
 constexpr double kMinSpacingFraction = 0.2;
 
