@@ -184,12 +184,13 @@ void PairPass::balance(const CellGrid& g, const std::vector<double>& weight) {
       cost[c] = weight[c] * density[r];
       total += cost[c];
     }
-    double rest = 0.0;
-    for (std::size_t r = 0; r < ranks; ++r) rest += std::max(busy_s_[r] - gather_s_[r], 0.0);
-    const double end = (rest + total) / static_cast<double>(ranks);
-    double sum = 0.0;
+    std::vector<double> rest(ranks);  // each rank's evaluation less its gather
+    double all_rest = 0.0;
     for (std::size_t r = 0; r < ranks; ++r)
-      sum += shares[r] = std::max(end - std::max(busy_s_[r] - gather_s_[r], 0.0), 0.0);
+      all_rest += rest[r] = std::max(busy_s_[r] - gather_s_[r], 0.0);
+    const double end = (all_rest + total) / static_cast<double>(ranks);
+    double sum = 0.0;
+    for (std::size_t r = 0; r < ranks; ++r) sum += shares[r] = std::max(end - rest[r], 0.0);
     if (sum > 0.0 && total > 0.0)
       for (auto& x : shares) x /= sum;
     else

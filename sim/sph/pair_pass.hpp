@@ -114,8 +114,7 @@ class PairPass {
   std::vector<std::uint32_t> computed_;         // this rank's cells' particles, slot order
   std::vector<double> mine_, all_;              // exchange buffers
   // balance(): per rank, the last step's time from split() to the exchange and its gather's
-  // (smoothed),
-  // the first cell key and the weight of its cells at the last split.
+  // (smoothed), the first cell key and the weight of its cells at the last split.
   std::vector<double> busy_s_, gather_s_, weight_of_;
   std::vector<std::uint64_t> first_key_;
   double gather_time_s_ = 0.0;  // this rank's last gather
