@@ -21,7 +21,10 @@ RunModel::RunModel(const Scene& s, int threads, const par::Comm& comm) : scene(s
     fo.threads = threads;
     fo.comm = comm;
     // The tie: the SPH band within 2h of the region's edge lies inside FE elements.
-    if (sph) fo.hole_inset_m = tie::hole_inset_m(s, *sph);
+    if (sph) {
+      fo.hole_inset_m = tie::hole_inset_m(s, *sph);
+      fo.hole_edges = tie::hole_edges(s, *sph);
+    }
     fe = std::make_unique<fe::Solver>(s, fo);
   }
   if (sph && fe)

@@ -6,7 +6,10 @@
 // Why apart from sim::Scene: they are numerical choices of this solver (tests
 // and studies vary them; the driver sets threads and the tie inset), not a
 // description of the experiment.
+#include <array>
+#include <cmath>
 #include <functional>
+#include <limits>
 
 #include "par/comm.hpp"
 #include "sim/fe/element.hpp"
@@ -28,6 +31,16 @@ struct Options {
   // driven by the FE, within 2h of the region's boundary, must lie inside FE
   // elements). A hole edge on a symmetry plane stays on the plane.
   double hole_inset_m = 0.0;
+  // The tie's cut-out edge by edge (y low, y high, z low, z high; model coordinates), which
+  // replaces hole_inset_m where set: the edge goes to the element boundary nearest `at` that
+  // still leaves `keep` on the FE side (tie::hole_edges: `at` between the driven and the free
+  // particles' volumes, `keep` the driven particle nearest the SPH region's centre).
+  struct HoleEdge {
+    double at = std::numeric_limits<double>::quiet_NaN();
+    double keep = std::numeric_limits<double>::quiet_NaN();
+    bool set() const { return std::isfinite(at) && std::isfinite(keep); }
+  };
+  std::array<HoleEdge, 4> hole_edges{};
   // Replaces the pulse of scene.force (force in N as a function of time) when set;
   // the point and direction stay those of the scene.
   std::function<double(double)> force_history;

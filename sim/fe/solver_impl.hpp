@@ -44,8 +44,9 @@ struct Solver::Impl {
   std::vector<double> block_sums;             // the update's energy sums per block of nodes
   // The modelled part of the plate in-plane (from a symmetry plane, if any).
   double ylo = 0, yhi = 0, zlo = 0, zhi = 0;
-  MirrorPlanes mirrors;   // y: a symmetry plane at y_m (also for strip_y), z likewise
-  bool sym_ymax = false;  // strip_y: the far y face is a symmetry plane too
+  double uncovered[4] = {0, 0, 0, 0};  // per cut-out edge: depth of the band left uncovered, m
+  MirrorPlanes mirrors;                // y: a symmetry plane at y_m (also for strip_y), z likewise
+  bool sym_ymax = false;               // strip_y: the far y face is a symmetry plane too
   bool absorbing = false;
   // Loads.
   bool pulse = false;
@@ -68,6 +69,7 @@ struct Solver::Impl {
   void cut_out_sph_region(const Scene& scene);  // the hole and the element segments
   void build_element();                         // Walsh blocks, stable step
   void lump_masses();                           // masses, constraints, tie nodes
+  void add_mass(std::size_t node, double m);    // to a node that has mass
   void build_absorbing_layer(const Scene& scene);
   void build_force_pulse(const Scene& scene);
   void choose_threads();  // and the per-thread line buffers

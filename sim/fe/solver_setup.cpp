@@ -77,10 +77,41 @@ void Solver::Impl::cut_out_sph_region(const Scene& scene) {
     const double tol = 1e-9 * scene.resolution.fe_size_m;
     const double ya = scene.impact.y_m - 0.5 * ry, yb = scene.impact.y_m + 0.5 * ry;
     const double za = scene.impact.z_m - 0.5 * rz, zb = scene.impact.z_m + 0.5 * rz;
-    g.hole_j0 = ya <= ylo + tol ? 0 : snap(ya + in, ylo, g.hy, g.ny);
-    g.hole_j1 = yb >= yhi - tol ? g.ny : snap(yb - in, ylo, g.hy, g.ny);
-    g.hole_k0 = za <= zlo + tol ? 0 : snap(za + in, zlo, g.hz, g.nz);
-    g.hole_k1 = zb >= zhi - tol ? g.nz : snap(zb - in, zlo, g.hz, g.nz);
+    // An edge given by the tie: the last element boundary before `at` (seen from outside the
+    // region), so that no element reaches into the free particles, but not before `keep`,
+    // which stays on the FE side.
+    auto place = [&](const Options::HoleEdge& e, double lo, double hh, int n, bool low) {
+      const double at = (e.at - lo) / hh, keep = (e.keep - lo) / hh;
+      const int idx = low ? std::max(static_cast<int>(std::floor(at + 1e-9)),
+                                     static_cast<int>(std::ceil(keep - 1e-9)))
+                          : std::min(static_cast<int>(std::ceil(at - 1e-9)),
+                                     static_cast<int>(std::floor(keep + 1e-9)));
+      return std::clamp(idx, 0, n);
+    };
+    const auto& E = opt.hole_edges;
+    g.hole_j0 = ya <= ylo + tol ? 0
+                : E[0].set()    ? place(E[0], ylo, g.hy, g.ny, true)
+                                : snap(ya + in, ylo, g.hy, g.ny);
+    g.hole_j1 = yb >= yhi - tol ? g.ny
+                : E[1].set()    ? place(E[1], ylo, g.hy, g.ny, false)
+                                : snap(yb - in, ylo, g.hy, g.ny);
+    g.hole_k0 = za <= zlo + tol ? 0
+                : E[2].set()    ? place(E[2], zlo, g.hz, g.nz, true)
+                                : snap(za + in, zlo, g.hz, g.nz);
+    g.hole_k1 = zb >= zhi - tol ? g.nz
+                : E[3].set()    ? place(E[3], zlo, g.hz, g.nz, false)
+                                : snap(zb - in, zlo, g.hz, g.nz);
+    // What a placed edge leaves uncovered between itself and `at`: the driven rows' volume
+    // there, whose mass the edge's nodes take (lump_masses).
+    const double edge_at[4] = {ylo + g.hole_j0 * g.hy, ylo + g.hole_j1 * g.hy,
+                               zlo + g.hole_k0 * g.hz, zlo + g.hole_k1 * g.hz};
+    for (int e = 0; e < 4; ++e) {
+      const bool placed = E[e].set() && !(e == 0 && ya <= ylo + tol) &&
+                          !(e == 1 && yb >= yhi - tol) && !(e == 2 && za <= zlo + tol) &&
+                          !(e == 3 && zb >= zhi - tol);
+      const double depth = (e % 2 == 0 ? 1.0 : -1.0) * (E[e].at - edge_at[e]);
+      uncovered[e] = placed ? std::max(0.0, depth) : 0.0;
+    }
     if (g.hole_j1 <= g.hole_j0) g.hole_j1 = std::min(g.ny, g.hole_j0 + 1);
     if (g.hole_k1 <= g.hole_k0) g.hole_k1 = std::min(g.nz, g.hole_k0 + 1);
     if (g.hole_j0 == 0 && g.hole_j1 == g.ny && g.hole_k0 == 0 && g.hole_k1 == g.nz)
@@ -150,8 +181,40 @@ void Solver::Impl::lump_masses() {
         if (is_tie) tie.push_back(n);
       }
     }
+  // The band the cut-out's edges leave uncovered (cut_out_sph_region): rho times its depth
+  // times each edge node's share of the edge face.
+  if (g.has_hole() &&
+      (uncovered[0] > 0 || uncovered[1] > 0 || uncovered[2] > 0 || uncovered[3] > 0)) {
+    auto share = [](int n, int lo, int hi, double hh) {
+      return (n == lo || n == hi) ? 0.5 * hh : hh;
+    };
+    for (int i = 0; i <= g.nx; ++i) {
+      const double tx = share(i, 0, g.nx, g.hx);
+      for (int e = 0; e < 4; ++e) {
+        if (!(uncovered[e] > 0.0)) continue;
+        if (e < 2) {
+          const int j = e == 0 ? g.hole_j0 : g.hole_j1;
+          for (int k = g.hole_k0; k <= g.hole_k1; ++k)
+            add_mass(g.node(i, j, k),
+                     rho * uncovered[e] * tx * share(k, g.hole_k0, g.hole_k1, g.hz));
+        } else {
+          const int k = e == 2 ? g.hole_k0 : g.hole_k1;
+          for (int j = g.hole_j0; j <= g.hole_j1; ++j)
+            add_mass(g.node(i, j, k),
+                     rho * uncovered[e] * tx * share(j, g.hole_j0, g.hole_j1, g.hy));
+        }
+      }
+    }
+  }
   std::sort(tie.begin(), tie.end());
   coupling_slot.assign(n_nodes, -1);
+}
+
+void Solver::Impl::add_mass(std::size_t n, double m) {
+  if (!(mass[n] > 0.0)) return;
+  mass[n] += m;
+  for (int d = 0; d < 3; ++d)
+    if (im[d][n] > 0.0) im[d][n] = 1.0 / mass[n];
 }
 
 void Solver::Impl::build_absorbing_layer(const Scene& scene) {

@@ -18,6 +18,40 @@ double hole_inset_m(const Scene& scene, const sph::Solver& sph) {
   return 2.0 * sph.smoothing_length() + 0.5 * scene.resolution.fe_size_m;
 }
 
+std::array<fe::Options::HoleEdge, 4> hole_edges(const Scene& scene, const sph::Solver& sph) {
+  std::array<fe::Options::HoleEdge, 4> edges{};
+  const auto& P = sph.particles();
+  const auto driven = sph.driven_particles();
+  if (driven.empty()) return edges;
+  const double band = 2.0 * sph.smoothing_length() * (1.0 + 1e-9);
+  const double ry = scene.resolution.sph_region_y_m, rz = scene.resolution.sph_region_z_m;
+  // Per axis (y, z) and side (low, high): the region's edge, and the particles' coordinate.
+  const double region[4] = {scene.impact.y_m - 0.5 * ry, scene.impact.y_m + 0.5 * ry,
+                            scene.impact.z_m - 0.5 * rz, scene.impact.z_m + 0.5 * rz};
+  for (int e = 0; e < 4; ++e) {
+    const std::vector<double>& c = e < 2 ? P.y0 : P.z0;
+    const bool low = (e % 2) == 0;
+    const double sign = low ? 1.0 : -1.0;  // depth into the region = sign (c - edge)
+    // The driven row deepest into the region from this edge, then the next row of the target.
+    double keep = -1.0;
+    for (const std::size_t i : driven) {
+      const double d = sign * (c[i] - region[e]);
+      if (d >= 0.0 && d < band) keep = std::max(keep, d);
+    }
+    if (keep < 0.0) continue;  // no driven particle along this edge: not tied
+    double next = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.material[i] != 1) continue;
+      const double d = sign * (c[i] - region[e]);
+      if (d > keep * (1.0 + 1e-12) + 1e-15) next = std::min(next, d);
+    }
+    if (!std::isfinite(next)) continue;
+    edges[static_cast<std::size_t>(e)].at = region[e] + sign * 0.5 * (keep + next);
+    edges[static_cast<std::size_t>(e)].keep = region[e] + sign * keep;
+  }
+  return edges;
+}
+
 Coupled::Coupled(sph::Solver& sph, fe::Solver& fe, bool subcycling, double fe_step_fraction)
     : sph_(sph), fe_(fe) {
   const auto driven = sph_.driven_particles();

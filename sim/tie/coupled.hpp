@@ -71,6 +71,15 @@ struct Energy {
 // element boundary, which may move an edge outward by half an element).
 double hole_inset_m(const Scene& scene, const sph::Solver& sph);
 
+// The cut-out edge by edge (fe::Options::hole_edges): each tied edge of the SPH region goes
+// to the element boundary nearest the plane between the driven particles' volumes and the
+// free ones', keeping every driven particle on the FE side. The FE then overlaps no free
+// particle (whose mass would count twice) and leaves at most half an element of the band
+// uncovered. With 0.4 mm particles on 1 mm elements the inset rule above put the edge 0.8 mm
+// into the free particles and a plane pulse reflected 23 % from the tie; this rule, 6 %
+// (docs/tie.md). Edges on a symmetry plane or the plate's edge stay unset.
+std::array<fe::Options::HoleEdge, 4> hole_edges(const Scene& scene, const sph::Solver& sph);
+
 class Coupled {
  public:
   // Binds every driven particle to its FE element. Throws InputError when a

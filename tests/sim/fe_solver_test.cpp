@@ -400,6 +400,53 @@ TEST(FeSolver, CutsTheSphRegionOutAndListsTheTieNodes) {
   EXPECT_NEAR(s.energy().total_j, e0, 0.005 * e0);
 }
 
+// tie::hole_edges places each tied edge itself (fe::Options::hole_edges): the last element
+// boundary before `at` seen from outside the region, never past `keep`; the band left
+// uncovered between the edge and `at` gives its mass to the edge's nodes.
+TEST(FeSolver, PlacesTheTiedEdgesAndGivesTheUncoveredBandsMassToTheEdge) {
+  Scene sc = plate(20e-3, 30e-3, 2e-3, 1e-3);
+  sc.physics.near_field = hvi::sim::NearField::sph;
+  sc.physics.symmetry_y = true;
+  sc.resolution.sph_region_y_m = 8e-3;  // y in [0, 4] mm
+  sc.resolution.sph_region_z_m = 6e-3;  // z in [-3, 3] mm
+  Options o;
+  o.hole_edges[1] = {2.6e-3, 3.4e-3};    // y high: boundary 3 mm, 0.4 mm uncovered
+  o.hole_edges[2] = {-1.7e-3, -2.4e-3};  // z low: boundary -2 mm, 0.3 mm uncovered
+  Solver s(sc, o);
+  const auto& g = s.grid();
+  EXPECT_EQ(g.hole_j0, 0);   // the symmetry plane's edge stays there
+  EXPECT_EQ(g.hole_j1, 3);   // y = 3 mm
+  EXPECT_EQ(g.hole_k0, 13);  // z = -2 mm
+  EXPECT_EQ(g.hole_k1, 18);  // not given: the inset rule (0 here)
+  const double rho = sc.target.material.density_kg_m3, t = 2e-3;
+  const double plate = rho * t * 10e-3 * 30e-3, hole = rho * t * 3e-3 * 5e-3;
+  const double band = rho * t * (0.4e-3 * 5e-3 + 0.3e-3 * 3e-3);
+  double total = 0.0;
+  for (int i = 0; i <= g.nx; ++i)
+    for (int j = 0; j <= g.ny; ++j)
+      for (int k = 0; k <= g.nz; ++k) total += s.mass(g.node(i, j, k));
+  EXPECT_NEAR(total, plate - hole + band, 1e-12 * plate);
+  // No boundary between `at` and `keep`: the edge goes inside `at` (over free particles),
+  // keeping `keep` on the FE side, and nothing is uncovered.
+  Options over;
+  over.hole_edges[1] = {2.3e-3, 2.5e-3};
+  Solver s2(sc, over);
+  EXPECT_EQ(s2.grid().hole_j1, 2);
+  double total2 = 0.0;
+  for (int i = 0; i <= g.nx; ++i)
+    for (int j = 0; j <= g.ny; ++j)
+      for (int k = 0; k <= g.nz; ++k) total2 += s2.mass(s2.grid().node(i, j, k));
+  EXPECT_NEAR(total2, plate - rho * t * 2e-3 * 6e-3, 1e-12 * plate);
+  // Runs stably with the added mass.
+  s.set_initial_state({}, [&](double, double y, double z) {
+    return std::array<double, 3>{1e-3 * std::exp(-((y - 6e-3) * (y - 6e-3) + z * z) / 1e-5), 0, 0};
+  });
+  s.advance(s.stable_dt());
+  const double e0 = s.energy().total_j;
+  for (int i = 0; i < 300; ++i) s.advance(s.stable_dt());
+  EXPECT_NEAR(s.energy().total_j, e0, 0.005 * e0);
+}
+
 TEST(FeSolver, StableStepAndThicknessLayers) {
   Scene sc = plate(10e-3, 10e-3, 2e-3, 1.5e-3);
   Solver s(sc);

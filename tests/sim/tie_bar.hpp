@@ -31,11 +31,26 @@ struct BarResult {
   std::size_t steps = 0;
 };
 
-// fe_speed_scale scales the FE's wave speeds (K and G by its square, same
-// density): a diagnostic that matches the FE strip to the slower SPH strip.
-// kernel_correction: the SPH strip with physics.kernel_correction.
-inline BarResult plane_pulse_bar(double dx, double el, double w, double t,
-                                 double fe_speed_scale = 1.0, bool kernel_correction = false) {
+// How the strip is built (defaults: the bar of issue 5).
+struct BarSetup {
+  double dx = 0.5e-3, el = 0.5e-3;  // particle spacing, in-plane element size
+  double w = 3e-3, t = 2e-3;        // cross-section: width (z) x thickness (x)
+  // Scales the FE's wave speeds (K and G by its square, same density): a diagnostic that
+  // matches the FE strip to the slower SPH strip.
+  double fe_speed_scale = 1.0;
+  bool kernel_correction = false;  // the SPH strip with physics.kernel_correction
+  // A strip of a plate instead of a bar: z = 0 a symmetry plane of both models (the strip
+  // is then 2w wide, free at z = +-w) and the gauges on it, so the pulse sees free faces
+  // only at x = +-t/2 near them, as in the plate of a scene.
+  bool plate = false;
+  // The cut-out by tie::hole_edges (what run_model does); false: the inset 2h + el/2.
+  bool edges = true;
+  double sigma = 3e-3;  // the Gaussian pulse's width, m
+};
+
+inline BarResult plane_pulse_bar(const BarSetup& bs) {
+  const double dx = bs.dx, el = bs.el, w = bs.plate ? 2.0 * bs.w : bs.w, t = bs.t;
+  const double fe_speed_scale = bs.fe_speed_scale;
   Scene s;
   s.target.material = hvi::load_material("al2024");
   s.projectile.material = hvi::load_material("al1100");
@@ -61,8 +76,8 @@ inline BarResult plane_pulse_bar(double dx, double el, double w, double t,
   s.physics.viscosity_beta = 0.0;
   s.physics.artificial_stress = 0.0;
   s.physics.symmetry_y = false;
-  s.physics.symmetry_z = false;
-  s.physics.kernel_correction = kernel_correction;
+  s.physics.symmetry_z = bs.plate;
+  s.physics.kernel_correction = bs.kernel_correction;
   sph::SolverOptions so;
   so.gap_spacings = 60.0;
   sph::Solver sph(s, so);
@@ -71,6 +86,7 @@ inline BarResult plane_pulse_bar(double dx, double el, double w, double t,
   sf.target.material.bulk_sound_speed_m_s *= fe_speed_scale;
   fe::Options o;
   o.hole_inset_m = tie::hole_inset_m(s, sph);
+  if (bs.edges) o.hole_edges = tie::hole_edges(s, sph);
   fe::Solver fe(sf, o);
   Scene r = sf;
   r.physics.near_field = NearField::none;
@@ -79,7 +95,7 @@ inline BarResult plane_pulse_bar(double dx, double el, double w, double t,
   const auto& m = sf.target.material;
   const double K = m.bulk_modulus_pa(), G = m.shear_modulus_pa;
   const double cb = std::sqrt(9.0 * K * G / (3.0 * K + G) / m.density_kg_m3);
-  const double sig = 3e-3, A = 1e-4 * sig, y0 = -0.045;
+  const double sig = bs.sigma, A = 1e-4 * sig, y0 = -0.045;
   auto u = [&](double, double y, double) {
     const double q = (y - y0) / sig;
     return std::array<double, 3>{0.0, A * std::exp(-0.5 * q * q), 0.0};
@@ -90,10 +106,10 @@ inline BarResult plane_pulse_bar(double dx, double el, double w, double t,
   };
   fe.set_initial_state(u, v);
   ref.set_initial_state(u, v);
-  auto node_at = [](const fe::Solver& f, double y) {
+  auto node_at = [&](const fe::Solver& f, double y) {
     const auto& g = f.grid();
     const int j = static_cast<int>(std::lround((y - g.y0) / g.hy));
-    return g.node(g.nx / 2, j, g.nz / 2);
+    return g.node(g.nx / 2, j, bs.plate ? 0 : g.nz / 2);
   };
   const double yg = -0.030, yt = 0.030, yi = -0.010;
   const double t_passed = (yg - y0 + 4.0 * sig) / cb;

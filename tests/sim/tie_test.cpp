@@ -102,18 +102,19 @@ TEST(Tie, CoupledImpactRunIsStableAndTheWaveReachesTheFeSensors) {
 
 // Issue 5: "a wave crossing the interface reflects less than 5 % of its
 // amplitude". Measured here (4 particle layers, 0.5 mm particles and elements,
-// 3 x 2 mm bar): 21.4 % -- NOT met. docs/tie.md has the diagnosis: the SPH strip
-// is ~20 % slower than the FE strip at 4 layers (SPH free-surface kernel
-// deficiency). The SPH solver's predicted state used to move the driven band
+// 3 x 2 mm bar, plain kernel): 20.5 %. docs/tie.md has the diagnosis: the SPH bar
+// is ~20 % slower than the FE bar at 4 layers (SPH free-surface kernel
+// deficiency on all four faces). The SPH solver's predicted state used to move the driven band
 // with v + dt/2 a (its own kick) instead of the imposed velocity (transmission
 // 0.855, reflection 24.5 %, energy 12 %); with the driven particles excluded
-// from the predicted kick: 0.934, 21.4 %, 1.5 %. The test pins what holds today, with bounds just
+// from the predicted kick: 0.934, 21.4 %, 1.5 %; with the cut-out of tie::hole_edges 0.939,
+// 20.5 %. The test pins what holds today, with bounds just
 // above the measured values so that any regression (or the SPH fix) shows: the reflection, the
 // transmission, momentum conserved to round-off across both interfaces, and the
 // scheme (one step of min(SPH, FE) stable steps, no subcycling) stable over the
 // ~700 steps with the coupled energy bounded.
 TEST(Tie, PlanePulseThroughATiedBarReflectionTransmissionAndStability) {
-  const BarResult b = plane_pulse_bar(0.5e-3, 0.5e-3, 3e-3, 2e-3);
+  const BarResult b = plane_pulse_bar({});
   std::printf(
       "tie bar: %zu steps, incident %.4f m/s, before the reflection %.3f %%, reflected %.2f %%, "
       "transmitted %.3f, SPH delay %.3f us, max |dP| %.1e of sum m|v|, max |dE|/E %.2e\n",
@@ -122,20 +123,23 @@ TEST(Tie, PlanePulseThroughATiedBarReflectionTransmissionAndStability) {
   EXPECT_DOUBLE_EQ(b.dt_ratio, 1.0);          // the scheme: the smaller of the two steps
   EXPECT_LT(b.early / b.incident, 2e-3);      // causality: nothing before the reflection
   EXPECT_GT(b.reflected / b.incident, 0.01);  // the measurement sees the interface
-  EXPECT_LT(b.reflected / b.incident, 0.24);  // measured 21.4 % (the issue asks 5 %)
-  EXPECT_GT(b.transmitted, 0.9);              // measured 0.934
+  EXPECT_LT(b.reflected / b.incident, 0.24);  // measured 20.5 % (the plate strip below: 5 %)
+  EXPECT_GT(b.transmitted, 0.9);              // measured 0.939
   EXPECT_GT(b.delay_s, 0.0);                  // the SPH strip is the slower one
   EXPECT_LT(b.dp_rel, 1e-12);
   EXPECT_LT(b.de_rel, 0.03);  // measured 1.5e-2
 }
 
-// The issue's "< 5 %": with the kernel correction the SPH strip carries the
+// The issue's "< 5 %" in the bar: with the kernel correction the SPH strip carries the
 // FE strip's speed, and at 0.25 mm particles and elements (8 layers) the
-// tied interface reflects 4.7 % of the pulse's amplitude.
+// tied interface reflects 4.3 % of the pulse's amplitude (4.7 % with the inset cut-out).
 TEST(Tie, PlanePulseReflectsUnderFivePercentWithTheKernelCorrection) {
   HVI_RELEASE_ONLY(
       "110 s under ASan; the corrected pair pass runs there in the SphKernelCorrection tests");
-  const BarResult b = plane_pulse_bar(0.25e-3, 0.25e-3, 3e-3, 2e-3, 1.0, true);
+  hvi::sim::tie_test::BarSetup setup;
+  setup.dx = setup.el = 0.25e-3;
+  setup.kernel_correction = true;
+  const BarResult b = plane_pulse_bar(setup);
   std::printf(
       "tie bar, kernel correction: %zu steps, reflected %.2f %%, transmitted %.3f, SPH delay "
       "%.3f us, max |dP| %.1e of sum m|v|, max |dE|/E %.2e\n",
@@ -143,11 +147,42 @@ TEST(Tie, PlanePulseReflectsUnderFivePercentWithTheKernelCorrection) {
   EXPECT_DOUBLE_EQ(b.dt_ratio, 1.0);
   EXPECT_LT(b.early / b.incident, 2e-3);
   EXPECT_GT(b.reflected / b.incident, 0.005);
-  EXPECT_LT(b.reflected / b.incident, 0.05);  // measured 4.72 %
+  EXPECT_LT(b.reflected / b.incident, 0.05);  // measured 4.3 %
   EXPECT_NEAR(b.transmitted, 1.0, 0.02);      // measured 1.002
   EXPECT_LT(std::abs(b.delay_s), 0.05e-6);    // measured 0.015 us over 20 mm (plain: 0.40 us)
   EXPECT_LT(b.dp_rel, 1e-11);
   EXPECT_LT(b.de_rel, 0.03);  // measured 1.0e-2
+}
+
+// Issue 13: "the tie band below 5 % reflection at the default scene's resolution". The default
+// scene's plate (2 mm, 0.4 mm particles, 1 mm x 0.5 mm elements) in a strip 24 mm wide (a
+// symmetry plane in the middle, free faces only 12 mm away), with the default scene's kernel
+// correction. Measured: 2.4 % with the cut-out of tie::hole_edges; 5.8 % with the plain kernel;
+// 22.8 % with the old inset cut-out (its FE elements reached 0.8 mm into the free particles,
+// whose mass and stiffness then counted twice), which the second run checks.
+TEST(Tie, PlateStripAtTheDefaultResolutionReflectsUnderFivePercent) {
+  HVI_RELEASE_ONLY("the corrected pair pass runs under the sanitizers in SphKernelCorrection");
+  hvi::sim::tie_test::BarSetup setup;
+  setup.dx = 0.4e-3;
+  setup.el = 1e-3;
+  setup.plate = true;
+  setup.w = 12e-3;
+  setup.kernel_correction = true;
+  const BarResult b = plane_pulse_bar(setup);
+  std::printf(
+      "tie plate strip, default resolution: %zu steps, reflected %.2f %%, transmitted "
+      "%.3f, SPH delay %.3f us, max |dE|/E %.2e\n",
+      b.steps, 100 * b.reflected / b.incident, b.transmitted, b.delay_s * 1e6, b.de_rel);
+  EXPECT_LT(b.early / b.incident, 2e-3);
+  EXPECT_GT(b.reflected / b.incident, 0.005);  // the measurement sees the interface
+  EXPECT_LT(b.reflected / b.incident, 0.05);   // measured 2.4 %
+  EXPECT_NEAR(b.transmitted, 1.0, 0.03);       // measured 1.007
+  EXPECT_LT(b.dp_rel, 1e-11);
+  EXPECT_LT(b.de_rel, 0.03);  // measured 9.7e-3
+  setup.edges = false;        // the inset rule: FE elements over free particles
+  const BarResult old = plane_pulse_bar(setup);
+  std::printf("  with the inset cut-out: reflected %.2f %%\n", 100 * old.reflected / old.incident);
+  EXPECT_GT(old.reflected / old.incident, 0.1);
 }
 
 }  // namespace
