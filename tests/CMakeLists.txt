@@ -101,10 +101,16 @@ endif()
 # out; each entry passes only if an assertion of the named tests then fails. Label
 # "sensitivity", release tree only (the swapped runs add no code path to the sanitizer's).
 function(hvi_sensitivity swap filter)
-  add_test(NAME Sensitivity.${swap}
+  set(binary sim_tests)
+  set(name ${swap})
+  if(ARGC GREATER 2)  # another binary, and a name for the entry
+    set(binary ${ARGV2})
+    set(name ${ARGV3})
+  endif()
+  add_test(NAME Sensitivity.${name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sensitivity/expect_failure.sh
-                   $<TARGET_FILE:sim_tests> ${filter})
-  set_tests_properties(Sensitivity.${swap} PROPERTIES LABELS sensitivity TIMEOUT 600
+                   $<TARGET_FILE:${binary}> ${filter})
+  set_tests_properties(Sensitivity.${name} PROPERTIES LABELS sensitivity TIMEOUT 600
                        ENVIRONMENT HVI_MODEL_SWAP=${swap})
 endfunction()
 if(NOT HVI_SANITIZE)
@@ -117,4 +123,10 @@ if(NOT HVI_SANITIZE)
   hvi_sensitivity(no_artificial_stress "SphTensileInstability.*")
   hvi_sensitivity(athermal "Thermal.FlyerPlateMeltsAboveTheOnsetAndNotBelow")
   hvi_sensitivity(instantaneous_failure "ImpactLaws.HoleThroughThePaperPlateStopsGrowingNearMaiden")
+  # The crater rung decides strength at the impact's scale (26 s: without strength the
+  # crater is twice Cour-Palais' depth by 10 us).
+  if(TARGET sim_heavy_tests)
+    hvi_sensitivity(no_strength "ImpactLawsHeavy.CraterDepthInAThickTargetNearCourPalais"
+                    sim_heavy_tests no_strength_crater)
+  endif()
 endif()

@@ -3,11 +3,14 @@
 // 10 us, the damage model with Table 1's failure stresses. Tolerance, fixed before the run:
 // 30% (the cratering equations scatter 20-30% about their data). The block is not perforated:
 // it is 1.8 x Christiansen's single-wall ballistic limit t = 1.8 P_inf. Heavy: 150 CPU s.
-// Measured: 4.55 mm (1.24 x P_inf; 4.24 mm at 5 us) with the damage model. On a 16 x 16 x
+// Measured: 4.46 mm (1.22 x P_inf; 4.29 mm at 5 us) with the damage model and the default
+// scene's kernel correction (4.55 mm, 1.24, with the plain kernel). On a 16 x 16 x
 // 10 mm block (free faces 8 mm from the axis, whose release loads the crater floor in tension)
 // it was 5.26 mm (1.44), failing: the block must be large to stand for a semi-infinite target.
-// No failure gives 3.70 mm (1.01), the instantaneous failure 4.31 mm (1.18): this rung does
-// not tell the failure models apart (the thin-plate holes of impact_laws_test.cpp do).
+// No failure gives 3.70 mm (1.01), the instantaneous failure 4.31 mm (1.18), the linear EOS
+// 4.47 mm (1.22): this rung does not tell the failure models or the EOS apart (the thin-plate
+// holes of impact_laws_test.cpp and the flyer plates do). It decides strength: without it the
+// crater is 7.22 mm (1.97) at 10 us and still deepening (Sensitivity.no_strength_crater).
 #include <gtest/gtest.h>
 
 #include "tests/sim/impact_run.hpp"
