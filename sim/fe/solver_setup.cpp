@@ -88,29 +88,26 @@ void Solver::Impl::cut_out_sph_region(const Scene& scene) {
                                      static_cast<int>(std::floor(keep + 1e-9)));
       return std::clamp(idx, 0, n);
     };
-    const auto& E = opt.hole_edges;
-    g.hole_j0 = ya <= ylo + tol ? 0
-                : E[0].set()    ? place(E[0], ylo, g.hy, g.ny, true)
-                                : snap(ya + in, ylo, g.hy, g.ny);
-    g.hole_j1 = yb >= yhi - tol ? g.ny
-                : E[1].set()    ? place(E[1], ylo, g.hy, g.ny, false)
-                                : snap(yb - in, ylo, g.hy, g.ny);
-    g.hole_k0 = za <= zlo + tol ? 0
-                : E[2].set()    ? place(E[2], zlo, g.hz, g.nz, true)
-                                : snap(za + in, zlo, g.hz, g.nz);
-    g.hole_k1 = zb >= zhi - tol ? g.nz
-                : E[3].set()    ? place(E[3], zlo, g.hz, g.nz, false)
-                                : snap(zb - in, zlo, g.hz, g.nz);
-    // What a placed edge leaves uncovered between itself and `at`: the driven rows' volume
-    // there, whose mass the edge's nodes take (lump_masses).
-    const double edge_at[4] = {ylo + g.hole_j0 * g.hy, ylo + g.hole_j1 * g.hy,
-                               zlo + g.hole_k0 * g.hz, zlo + g.hole_k1 * g.hz};
+    // Edge e: y low, y high, z low, z high. Untied (on the plate's edge or a symmetry
+    // plane): open. Given by the tie: placed, and what it leaves uncovered between itself and
+    // `at` (the driven rows' volume there) gives its mass to the edge's nodes (lump_masses).
+    // Otherwise the inset rule.
+    const double region[4] = {ya, yb, za, zb}, bound[4] = {ylo, yhi, zlo, zhi};
+    int* index[4] = {&g.hole_j0, &g.hole_j1, &g.hole_k0, &g.hole_k1};
     for (int e = 0; e < 4; ++e) {
-      const bool placed = E[e].set() && !(e == 0 && ya <= ylo + tol) &&
-                          !(e == 1 && yb >= yhi - tol) && !(e == 2 && za <= zlo + tol) &&
-                          !(e == 3 && zb >= zhi - tol);
-      const double depth = (e % 2 == 0 ? 1.0 : -1.0) * (E[e].at - edge_at[e]);
-      uncovered[e] = placed ? std::max(0.0, depth) : 0.0;
+      const bool low = e % 2 == 0, along_y = e < 2;
+      const double lo = along_y ? ylo : zlo, hh = along_y ? g.hy : g.hz;
+      const int n = along_y ? g.ny : g.nz;
+      const auto& edge = opt.hole_edges[static_cast<std::size_t>(e)];
+      uncovered[e] = 0.0;
+      if (low ? region[e] <= bound[e] + tol : region[e] >= bound[e] - tol) {
+        *index[e] = low ? 0 : n;
+      } else if (edge.set()) {
+        *index[e] = place(edge, lo, hh, n, low);
+        uncovered[e] = std::max(0.0, (low ? 1.0 : -1.0) * (edge.at - (lo + *index[e] * hh)));
+      } else {
+        *index[e] = snap(region[e] + (low ? in : -in), lo, hh, n);
+      }
     }
     if (g.hole_j1 <= g.hole_j0) g.hole_j1 = std::min(g.ny, g.hole_j0 + 1);
     if (g.hole_k1 <= g.hole_k0) g.hole_k1 = std::min(g.nz, g.hole_k0 + 1);
