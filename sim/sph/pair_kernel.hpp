@@ -11,11 +11,18 @@
 // Internal to sim/sph (included by pair_pass.cpp and kernel_correction.cpp only). The formulas are
 // those of docs/sph.md, written from particle i's side:
 //   drho_i = sum_j m_j v_ij . g_ij,  a_i = sum_j m_j T_ij g_ij,
-//   de_i = -1/2 sum_j m_j v_ij . (T_ij g_ij),  L_i = -sum_j V_j v_ij (x) g_ij,
-//   T_ij = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I + f_ij^4 (R_i + R_j),
+//   de_i = -sum_j m_j v_ij . ((S_i + P_ij / 2) g_ij),  L_i = -sum_j V_j v_ij (x) g_ij,
+//   T_ij = S_i + S_j + P_ij,  S_i = sigma_i/rho_i^2,  P_ij = -Pi_ij I + f_ij^4 (R_i + R_j),
 // g_ij = grad_i W(x_i - x_j). Swapping i and j negates g and v and leaves T
 // unchanged, so the two sides of a pair evaluate bit-identical |terms| and
-// momentum is conserved to the round-off of the sums.
+// momentum is conserved to the round-off of the sums. The energy equation gives each particle
+// the power of its own stress, S_i : (v_ij (x) g_ij) (for a fluid (p_i/rho_i^2) drho_i, the
+// classic form), and half of each pair term; the two sides of a pair add up to the pair's
+// work v_ij . T_ij g_ij, so the total energy is conserved as before. Splitting the stress
+// terms half and half instead (de_i = -1/2 sum_j m_j v_ij . T_ij g_ij, before session 14)
+// lets a neighbour's stress heat or cool a particle: a cold particle at a free face, next to
+// a stressed one, then went below its cold curve (the energy floor took 0.023 J in the
+// default scene's first 12 us; with this form 1.6e-5 J, docs/thermal.md).
 // With the kernel-gradient correction (template KC, docs/sph.md) the stress
 // term sigma_i/rho_i^2 g_ij becomes C_i g_ij, C_i = sigma_i/rho_i^2 B_i, with
 // B_i = M_i^-1 and M_i = sum_j V_j (x_j - x_i) (x) g_ij (moments_cell below):
@@ -386,7 +393,22 @@ template <Isa I, bool Str, bool AS, bool XS, bool KC>
         tx = t * gx, ty = t * gy, tz = t * gz;
       }
       const double mj = M[j];
-      const double we = -0.5 * (vx * tx + vy * ty + vz * tz);
+      // de takes the work of particle i's own deviatoric stress term and half of the rest
+      // (pressure, viscosity, artificial stress): -v.(D_i g) - v.((T - D_i - D_j) g) / 2 =
+      // -v.(T g) / 2 - v.((D_i - D_j) g) / 2, D the deviator of S (of C with the correction).
+      double dox = 0.0, doy = 0.0, doz = 0.0;  // (D_i - D_j) g
+      if constexpr (KC) {
+        const double di = (ai0 - A0[j] + ai4 - A4[j] + ai8 - A8[j]) / 3.0;
+        dox = (ai0 - A0[j] - di) * gx + (ai1 - A1[j]) * gy + (ai2 - A2[j]) * gz;
+        doy = (ai3 - A3[j]) * gx + (ai4 - A4[j] - di) * gy + (ai5 - A5[j]) * gz;
+        doz = (ai6 - A6[j]) * gx + (ai7 - A7[j]) * gy + (ai8 - A8[j] - di) * gz;
+      } else if constexpr (Str) {
+        const double di = (ai0 - A0[j] + ai1 - A1[j] + ai2 - A2[j]) / 3.0;
+        dox = (ai0 - A0[j] - di) * gx + (ai3 - A3[j]) * gy + (ai4 - A4[j]) * gz;
+        doy = (ai3 - A3[j]) * gx + (ai1 - A1[j] - di) * gy + (ai5 - A5[j]) * gz;
+        doz = (ai4 - A4[j]) * gx + (ai5 - A5[j]) * gy + (ai2 - A2[j] - di) * gz;
+      }
+      const double we = -0.5 * (vx * (tx + dox) + vy * (ty + doy) + vz * (tz + doz));
       const double vg = vx * gx + vy * gy + vz * gz;
       s_rho += mj * vg;
       s_x += mj * tx, s_y += mj * ty, s_z += mj * tz;
