@@ -32,9 +32,11 @@ struct Options {
   // elements). A hole edge on a symmetry plane stays on the plane.
   double hole_inset_m = 0.0;
   // The tie's cut-out edge by edge (y low, y high, z low, z high; model coordinates), which
-  // replaces hole_inset_m where set: the edge goes to the element boundary nearest `at` that
-  // still leaves `keep` on the FE side (tie::hole_edges: `at` between the driven and the free
-  // particles' volumes, `keep` the driven particle nearest the SPH region's centre).
+  // replaces hole_inset_m where set: the edge goes to the last element boundary before `at`
+  // (seen from outside the region), or, where that would leave `keep` in the hole, to the
+  // first one at or past `keep` (tie::hole_edges: `at` between the driven and the free particles'
+  // volumes, `keep` the driven particle nearest the SPH region's centre). The band the edge
+  // leaves uncovered before `at` gives its mass to the edge's nodes.
   struct HoleEdge {
     double at = std::numeric_limits<double>::quiet_NaN();
     double keep = std::numeric_limits<double>::quiet_NaN();

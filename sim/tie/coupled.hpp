@@ -72,8 +72,8 @@ struct Energy {
 double hole_inset_m(const Scene& scene, const sph::Solver& sph);
 
 // The cut-out edge by edge (fe::Options::hole_edges): each tied edge of the SPH region goes
-// to the element boundary nearest the plane between the driven particles' volumes and the
-// free ones', keeping every driven particle on the FE side. The FE then overlaps no free
+// to the last element boundary before the plane between the driven particles' volumes and
+// the free ones', keeping every driven particle on the FE side. The FE then overlaps no free
 // particle (whose mass would count twice) and leaves at most half an element of the band
 // uncovered. With 0.4 mm particles on 1 mm elements the inset rule above put the edge 0.8 mm
 // into the free particles and a plane pulse reflected 23 % from the tie; this rule, 6 %
