@@ -180,8 +180,7 @@ void Solver::Impl::lump_masses() {
     }
   // The band the cut-out's edges leave uncovered (cut_out_sph_region): rho times its depth
   // times each edge node's share of the edge face.
-  if (g.has_hole() &&
-      (uncovered[0] > 0 || uncovered[1] > 0 || uncovered[2] > 0 || uncovered[3] > 0)) {
+  if (g.has_hole()) {
     auto share = [](int n, int lo, int hi, double hh) {
       return (n == lo || n == hi) ? 0.5 * hh : hh;
     };

@@ -11,18 +11,18 @@
 // Internal to sim/sph (included by pair_pass.cpp and kernel_correction.cpp only). The formulas are
 // those of docs/sph.md, written from particle i's side:
 //   drho_i = sum_j m_j v_ij . g_ij,  a_i = sum_j m_j T_ij g_ij,
-//   de_i = -sum_j m_j v_ij . ((S_i + P_ij / 2) g_ij),  L_i = -sum_j V_j v_ij (x) g_ij,
-//   T_ij = S_i + S_j + P_ij,  S_i = sigma_i/rho_i^2,  P_ij = -Pi_ij I + f_ij^4 (R_i + R_j),
+//   de_i = -sum_j m_j v_ij . ((D_i + (T_ij - D_i - D_j) / 2) g_ij),
+//   L_i = -sum_j V_j v_ij (x) g_ij,  T_ij = S_i + S_j - Pi_ij I + f_ij^4 (R_i + R_j),
+//   S_i = sigma_i/rho_i^2,  D_i = dev(S_i),
 // g_ij = grad_i W(x_i - x_j). Swapping i and j negates g and v and leaves T
 // unchanged, so the two sides of a pair evaluate bit-identical |terms| and
 // momentum is conserved to the round-off of the sums. The energy equation gives each particle
-// the power of its own stress, S_i : (v_ij (x) g_ij) (for a fluid (p_i/rho_i^2) drho_i, the
-// classic form), and half of each pair term; the two sides of a pair add up to the pair's
-// work v_ij . T_ij g_ij, so the total energy is conserved as before. Splitting the stress
-// terms half and half instead (de_i = -1/2 sum_j m_j v_ij . T_ij g_ij, before session 14)
-// lets a neighbour's stress heat or cool a particle: a cold particle at a free face, next to
-// a stressed one, then went below its cold curve (the energy floor took 0.023 J in the
-// default scene's first 12 us; with this form 1.6e-5 J, docs/thermal.md).
+// the power of its own deviatoric stress, D_i : (v_ij (x) g_ij), and half of the rest of each
+// pair's work (pressure, viscosity, artificial stress); the two sides of a pair add up to the
+// pair's work v_ij . T_ij g_ij, so the total energy is conserved as before. Splitting all of
+// T_ij half and half (before session 14) let a neighbour's deviatoric stress cool a cold
+// particle at a free face below its cold curve (the energy floor took 0.023 J in the default
+// scene's first 12 us SPH-only; with this form 2.8e-5 J, docs/thermal.md).
 // With the kernel-gradient correction (template KC, docs/sph.md) the stress
 // term sigma_i/rho_i^2 g_ij becomes C_i g_ij, C_i = sigma_i/rho_i^2 B_i, with
 // B_i = M_i^-1 and M_i = sum_j V_j (x_j - x_i) (x) g_ij (moments_cell below):

@@ -16,7 +16,7 @@ using hvi::sim::tie_test::BarResult;
 using hvi::sim::tie_test::BarSetup;
 using hvi::sim::tie_test::plane_pulse_bar;
 
-double run(const BarSetup& c) {
+BarResult run(const BarSetup& c) {
   const BarResult b = plane_pulse_bar(c);
   std::printf(
       "| %.2f | %.2f | %s %.0f x %.0f | %s | %.2f | %s | %.1f %% | %.3f | %.2f | %.1e | %.2e |\n",
@@ -24,7 +24,12 @@ double run(const BarSetup& c) {
       c.edges ? "edges" : "inset", c.fe_speed_scale, c.kernel_correction ? "yes" : "no",
       100 * b.reflected / b.incident, b.transmitted, b.delay_s * 1e6, b.dp_rel, b.de_rel);
   std::fflush(stdout);
-  EXPECT_LT(b.dp_rel, 1e-11);
+  EXPECT_LT(b.dp_rel, 1e-12);
+  return b;
+}
+
+double reflection(const BarSetup& c) {
+  const BarResult b = run(c);
   return b.reflected / b.incident;
 }
 
@@ -46,35 +51,39 @@ TEST(TieHeavy, ReflectionVsResolutionAndImpedance) {
     change(b);
     return b;
   };
-  const auto plain = [](BarSetup&) {};
   const auto kc = [](BarSetup& b) { b.kernel_correction = true; };
   const auto inset = [](BarSetup& b) { b.edges = false; };
   const auto plate = [](BarSetup& b) { b.plate = true, b.w = 12e-3; };
-  const double coarse = run(bar(0.5e-3, 0.5e-3, 3e-3, 2e-3));
-  const double fine = run(bar(0.25e-3, 0.5e-3, 3e-3, 2e-3));
-  const double fine_fe = run(bar(0.25e-3, 0.25e-3, 3e-3, 2e-3));
-  const double thick = run(bar(0.5e-3, 0.5e-3, 6e-3, 6e-3));
-  const double matched =
-      run(with(bar(0.5e-3, 0.5e-3, 3e-3, 2e-3), [](BarSetup& b) { b.fe_speed_scale = 0.8; }));
-  const double kc_coarse = run(with(bar(0.5e-3, 0.5e-3, 3e-3, 2e-3), kc));
-  const double kc_fine = run(with(bar(0.25e-3, 0.5e-3, 3e-3, 2e-3), kc));
-  const double kc_thick = run(with(bar(0.5e-3, 0.5e-3, 6e-3, 6e-3), kc));
+  const BarResult coarse_run = run(bar(0.5e-3, 0.5e-3, 3e-3, 2e-3));
+  const BarResult fine_run = run(bar(0.25e-3, 0.5e-3, 3e-3, 2e-3));
+  const double coarse = coarse_run.reflected / coarse_run.incident;
+  const double fine = fine_run.reflected / fine_run.incident;
+  const double fine_fe = reflection(bar(0.25e-3, 0.25e-3, 3e-3, 2e-3));
+  const double thick = reflection(bar(0.5e-3, 0.5e-3, 6e-3, 6e-3));
+  const double matched = reflection(
+      with(bar(0.5e-3, 0.5e-3, 3e-3, 2e-3), [](BarSetup& b) { b.fe_speed_scale = 0.8; }));
+  const BarResult kc_run = run(with(bar(0.5e-3, 0.5e-3, 3e-3, 2e-3), kc));
+  const double kc_coarse = kc_run.reflected / kc_run.incident;
+  const double kc_fine = reflection(with(bar(0.25e-3, 0.5e-3, 3e-3, 2e-3), kc));
+  const double kc_thick = reflection(with(bar(0.5e-3, 0.5e-3, 6e-3, 6e-3), kc));
   // The default scene's resolution: 0.4 mm particles, 1 mm elements.
   const BarSetup dflt = bar(0.4e-3, 1e-3, 3e-3, 2e-3);
-  const double d_inset = run(with(dflt, inset));
-  const double d_edges = run(dflt);
-  const double d_plate_inset = run(with(with(dflt, plate), inset));
-  const double d_plate = run(with(dflt, plate));
-  const double d_plate_kc = run(with(with(dflt, plate), kc));
-  const double d_plate_el = run(with(with(bar(0.4e-3, 0.4e-3, 3e-3, 2e-3), plate), kc));
-  // The paper's resolution: 0.2 mm particles, 0.5 mm elements.
-  const double p_plate = run(with(bar(0.2e-3, 0.5e-3, 3e-3, 2e-3), plate));
-  (void)plain, (void)d_plate_el, (void)p_plate;
+  const double d_inset = reflection(with(dflt, inset));
+  const double d_edges = reflection(dflt);
+  const double d_plate_inset = reflection(with(with(dflt, plate), inset));
+  const double d_plate = reflection(with(dflt, plate));
+  const double d_plate_kc = reflection(with(with(dflt, plate), kc));
+  // Printed rows only: el = dx at the default spacing, and the paper's resolution.
+  run(with(with(bar(0.4e-3, 0.4e-3, 3e-3, 2e-3), plate), kc));
+  run(with(bar(0.2e-3, 0.5e-3, 3e-3, 2e-3), plate));
   EXPECT_LT(fine, coarse);
   EXPECT_LT(fine_fe, coarse);
   EXPECT_LT(thick, 0.6 * coarse);  // 12 layers instead of 4
   EXPECT_LT(matched, coarse);
+  EXPECT_LT(fine_run.delay_s, coarse_run.delay_s);
+  // The correction removes the SPH strip's speed deficit and most of the reflection.
   EXPECT_LT(kc_coarse, 0.65 * coarse);  // 12.4 % against 20.5 %
+  EXPECT_LT(kc_run.delay_s, 0.2 * coarse_run.delay_s);
   EXPECT_LT(kc_fine, kc_coarse);
   EXPECT_LT(kc_thick, thick);
   // The overlap of FE and free particles that the inset rule leaves at el = 2.5 dx.
