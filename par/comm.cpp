@@ -1,5 +1,6 @@
 #include "par/comm.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -128,6 +129,99 @@ double Comm::sum(double value) const {
   count(0, 0, seconds_since(t0));
   return all;
 #else
+  no_mpi();
+#endif
+}
+
+#ifdef HVI_WITH_MPI
+namespace {
+void reduce_in_place(std::span<double> values, MPI_Op op) {
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), as_count(values.size()), MPI_DOUBLE, op,
+                MPI_COMM_WORLD);
+}
+}  // namespace
+#endif
+
+void Comm::min_in_place(std::span<double> values) const {
+  if (size_ == 1) return;
+#ifdef HVI_WITH_MPI
+  const auto t0 = std::chrono::steady_clock::now();
+  reduce_in_place(values, MPI_MIN);
+  count(values.size(), values.size(), seconds_since(t0));
+#else
+  no_mpi();
+#endif
+}
+
+void Comm::max_in_place(std::span<double> values) const {
+  if (size_ == 1) return;
+#ifdef HVI_WITH_MPI
+  const auto t0 = std::chrono::steady_clock::now();
+  reduce_in_place(values, MPI_MAX);
+  count(values.size(), values.size(), seconds_since(t0));
+#else
+  no_mpi();
+#endif
+}
+
+void Comm::sum_in_place(std::span<double> values) const {
+  if (size_ == 1) return;
+#ifdef HVI_WITH_MPI
+  const auto t0 = std::chrono::steady_clock::now();
+  reduce_in_place(values, MPI_SUM);
+  count(values.size(), values.size(), seconds_since(t0));
+#else
+  no_mpi();
+#endif
+}
+
+void Comm::alltoallv(std::span<const double> send, std::span<const std::size_t> send_counts,
+                     std::vector<double>& received,
+                     std::vector<std::size_t>& received_counts) const {
+  const auto ranks = static_cast<std::size_t>(size_);
+  const auto me = static_cast<std::size_t>(rank_);
+  if (send_counts.size() != ranks || send_counts[me] != 0)
+    throw std::invalid_argument("par::Comm::alltoallv: one count a rank, none to itself");
+  std::size_t out_total = 0;
+  for (std::size_t c : send_counts) out_total += c;
+  if (out_total != send.size())
+    throw std::invalid_argument("par::Comm::alltoallv: counts do not match the buffer");
+  received_counts.assign(ranks, 0);
+  received.clear();
+  if (size_ == 1) return;
+#ifdef HVI_WITH_MPI
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<int> out_n(ranks), in_n(ranks), out_at(ranks), in_at(ranks);
+  for (std::size_t r = 0; r < ranks; ++r) out_n[r] = as_count(send_counts[r]);
+  MPI_Alltoall(out_n.data(), 1, MPI_INT, in_n.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  std::size_t out_at_r = 0, in_total = 0;
+  for (std::size_t r = 0; r < ranks; ++r) {
+    out_at[r] = as_count(out_at_r), in_at[r] = as_count(in_total);
+    out_at_r += send_counts[r];
+    received_counts[r] = static_cast<std::size_t>(in_n[r]);
+    in_total += received_counts[r];
+  }
+  received.resize(in_total);
+  MPI_Alltoallv(send.data(), out_n.data(), out_at.data(), MPI_DOUBLE, received.data(), in_n.data(),
+                in_at.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  count(out_total, in_total, seconds_since(t0));
+#else
+  no_mpi();
+#endif
+}
+
+std::string Comm::broadcast(const std::string& text, int root) const {
+  if (size_ == 1) return text;
+#ifdef HVI_WITH_MPI
+  const auto t0 = std::chrono::steady_clock::now();
+  int n = rank_ == root ? as_count(text.size()) : 0;
+  MPI_Bcast(&n, 1, MPI_INT, root, MPI_COMM_WORLD);
+  std::string out = rank_ == root ? text : std::string(static_cast<std::size_t>(n), '\0');
+  MPI_Bcast(out.data(), n, MPI_CHAR, root, MPI_COMM_WORLD);
+  count(0, 0, seconds_since(t0));
+  return out;
+#else
+  (void)root;
   no_mpi();
 #endif
 }

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace hvi::par {
@@ -49,6 +50,20 @@ class Comm {
   // Bitwise OR of the ranks' flags (a stop request, a checkpoint due).
   unsigned bit_or(unsigned flags) const;
   double sum(double value) const;
+  // Element-wise reductions in place over every rank's `values` (the same size everywhere).
+  // Minimum and maximum are exact, and so is a sum of integers below 2^53: their results do not
+  // depend on the order of the ranks.
+  void min_in_place(std::span<double> values) const;
+  void max_in_place(std::span<double> values) const;
+  void sum_in_place(std::span<double> values) const;
+  // Personalised exchange: `send` holds the values for each rank back to back, send_counts[r]
+  // of them for rank r (send_counts[rank()] must be 0). On return `received` holds what each
+  // rank sent to this one, in rank order, received_counts[r] values from rank r. The caller
+  // keeps the buffers from call to call (no allocation once they are large enough).
+  void alltoallv(std::span<const double> send, std::span<const std::size_t> send_counts,
+                 std::vector<double>& received, std::vector<std::size_t>& received_counts) const;
+  // Rank `root`'s text, on every rank.
+  std::string broadcast(const std::string& text, int root) const;
   void barrier() const;
   // Ends every rank of the run with this exit code (a rank that cannot go on while the
   // others wait for it in a collective).

@@ -43,6 +43,11 @@ struct RunModel {
   double total_energy() const;
   double energy_scale() const;
   // Checkpoint of every solver built (and the tie).
+  // Every SPH particle current on every rank (sph::Solver::synchronize; a collective).
+  // whole: the rates and the models' state too (a checkpoint).
+  void synchronize(bool whole = false) {
+    if (sph) sph->synchronize(whole);
+  }
   void save_state(io::Archive& archive) const;
   void load_state(const io::Archive& archive);
   // summary.json's "effects": the solvers' own reports, merged.

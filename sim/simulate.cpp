@@ -126,8 +126,12 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
     if (model.sph) snapshots = std::make_unique<output::SnapshotSeries>(options.out_dir);
     if (model.fe) plate_snapshots = std::make_unique<output::PlateSeries>(options.out_dir);
   }
+  // Every rank keeps the series' clock (the particles are gathered for a snapshot on all of
+  // them, halo.hpp); rank 0 writes.
+  const bool snapshot_due_ever = !options.out_dir.empty() && scene.time.snapshot_interval_s > 0.0;
   double next_snapshot = 0.0;
   auto write_snapshots = [&](double time_s) {
+    model.synchronize();
     CpuScope c(timing.output);
     if (snapshots) snapshots->write(model.sph->particles(), time_s);
     if (plate_snapshots) plate_snapshots->write(*model.fe, time_s);
@@ -158,6 +162,7 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
                     options.progress && comm.rank() == 0);
   double t = model.time();
   auto sample = [&](double* row_out) {
+    model.synchronize();
     CpuScope c(timing.gauges);
     gauges.sample(model, row_out);
   };
@@ -251,7 +256,7 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
       out.time_s.push_back(static_cast<double>(taken) * gauge_dt);
       ++taken;
     }
-    if (snapshotting) write_snapshots(t);
+    if (snapshot_due_ever) write_snapshots(t);
   }
 
   const auto loop0 = std::chrono::steady_clock::now();
@@ -273,6 +278,7 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
         (flags & 1u) != 0u || (options.stop_after_steps > 0 && steps >= options.stop_after_steps);
     if (stop_here || (flags & 2u) != 0u) {
       const double run_cpu_s = comm.sum(cpu_now() - cpu0);
+      model.synchronize(true);
       if (writes) save_checkpoint(run_cpu_s);
     }
     if (stop_here) {
@@ -317,11 +323,12 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
       max_drift = std::max(max_drift, drift());
     }
     t = t_new;
-    if (snapshotting && t >= next_snapshot - 1e-15) write_snapshots(t);
+    if (snapshot_due_ever && t >= next_snapshot - 1e-15) write_snapshots(t);
     progress.update(t / end,
                     fmt::format("step {}  t {:.3g} us  dt {:.3g} ns", steps, t * 1e6, dt * 1e9));
   }
   progress.finish();
+  model.synchronize();
   const double loop_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - loop0).count();
 
@@ -388,6 +395,9 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
                                   : model.fe ? model.fe->steps() - fe_steps0
                                              : 0;
     if (run_steps > 0) ex.bytes_per_step = ex.bytes / static_cast<double>(run_steps);
+    if (model.sph && model.sph->distributed() && run_steps > 0)
+      ex.halo_particles_per_step = comm.sum(static_cast<double>(model.sph->halo_records_sent())) /
+                                   static_cast<double>(run_steps);
     ex.seconds_rank0 = traffic.seconds, ex.calls_rank0 = traffic.calls;
     out.exchange = ex;
   }

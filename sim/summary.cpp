@@ -23,6 +23,8 @@ nlohmann::json SimulationSummary::to_json() const {
                      {"bytes_per_step", exchange->bytes_per_step},
                      {"seconds_rank0", exchange->seconds_rank0},
                      {"calls_rank0", exchange->calls_rank0}};
+  if (exchange && exchange->halo_particles_per_step)
+    j["exchange"]["halo_particles_per_step"] = *exchange->halo_particles_per_step;
   j["cpu"] = cpu;
   if (!sph_simd.empty()) j["sph_simd"] = sph_simd;
   auto opt = [](const std::optional<double>& v) {

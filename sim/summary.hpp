@@ -74,6 +74,9 @@ struct SimulationSummary {
     double bytes_per_step = 0.0;
     double seconds_rank0 = 0.0;
     std::uint64_t calls_rank0 = 0;
+    // Distributed SPH particles (sim/sph/halo.hpp): the particle records the ranks sent each
+    // other per SPH step, summed over the ranks (the halo and the particles changing rank).
+    std::optional<double> halo_particles_per_step;
   };
   std::optional<Exchange> exchange;
   std::string cpu;       // the machine (core/machine.hpp): CPU times compare on the same one

@@ -50,22 +50,32 @@ CellGrid CellList::grid() const {
   return g;
 }
 
+std::optional<CellFrame> CellFrame::of(const CellBox& b, double h) {
+  CellFrame f;
+  f.cs = h;  // cell = h: the 2h support spans +-2 cells
+  f.bx = b.x0, f.by = b.y0, f.bz = b.z0;
+  const double lim = 1u << 20;
+  const double ex = (b.x1 - b.x0) / f.cs, ey = (b.y1 - b.y0) / f.cs, ez = (b.z1 - b.z0) / f.cs;
+  if (!(ex < lim && ey < lim && ez < lim)) return std::nullopt;
+  f.ncx = static_cast<std::uint64_t>(ex) + 1;
+  f.ncy = static_cast<std::uint64_t>(ey) + 1;
+  f.ncz = static_cast<std::uint64_t>(ez) + 1;
+  return f;
+}
+
 std::optional<CellList::Escaped> CellList::build(const Particles& P, const Ghosts& G, double h) {
   const std::size_t n = P.size(), ns = n + G.size();
   auto X = [&](std::size_t s) { return s < n ? P.x[s] : G.x[s - n]; };
   auto Y = [&](std::size_t s) { return s < n ? P.y[s] : G.y[s - n]; };
   auto Z = [&](std::size_t s) { return s < n ? P.z[s] : G.z[s - n]; };
-  double x0 = X(0), x1 = x0, y0 = Y(0), y1 = y0, z0 = Z(0), z1 = z0;
+  CellBox box{X(0), Y(0), Z(0), X(0), Y(0), Z(0)};
   for (std::size_t s = 1; s < ns; ++s) {
-    x0 = std::min(x0, X(s)), x1 = std::max(x1, X(s));
-    y0 = std::min(y0, Y(s)), y1 = std::max(y1, Y(s));
-    z0 = std::min(z0, Z(s)), z1 = std::max(z1, Z(s));
+    box.x0 = std::min(box.x0, X(s)), box.x1 = std::max(box.x1, X(s));
+    box.y0 = std::min(box.y0, Y(s)), box.y1 = std::max(box.y1, Y(s));
+    box.z0 = std::min(box.z0, Z(s)), box.z1 = std::max(box.z1, Z(s));
   }
-  cs_ = h;  // cell = h: the 2h support spans +-2 cells
-  bx_ = x0, by_ = y0, bz_ = z0;
-  const double lim = 1u << 20;
-  const double ex = (x1 - x0) / cs_, ey = (y1 - y0) / cs_, ez = (z1 - z0) / cs_;
-  if (!(ex < lim && ey < lim && ez < lim)) {
+  const auto frame = CellFrame::of(box, h);
+  if (!frame) {
     Escaped worst{0, -1.0};
     for (std::size_t i = 0; i < n; ++i) {
       const double d = std::abs(P.x[i]) + std::abs(P.y[i]) + std::abs(P.z[i]);
@@ -73,20 +83,42 @@ std::optional<CellList::Escaped> CellList::build(const Particles& P, const Ghost
     }
     return worst;
   }
-  ncx_ = static_cast<std::uint64_t>(ex) + 1;
-  ncy_ = static_cast<std::uint64_t>(ey) + 1;
-  ncz_ = static_cast<std::uint64_t>(ez) + 1;
+  sort_into_cells(
+      P, G, ns, [](std::size_t s) { return s; }, *frame);
+  return std::nullopt;
+}
+
+void CellList::build(const Particles& P, const Ghosts& G, double h,
+                     const std::vector<std::uint32_t>& subset, const CellFrame& frame) {
+  (void)h;
+  const std::size_t m = subset.size(), n = P.size();
+  // Slot s: the subset's particles, then the ghosts; its id as a whole build numbers it.
+  auto id = [&](std::size_t s) { return s < m ? std::size_t{subset[s]} : n + (s - m); };
+  sort_into_cells(P, G, m + G.size(), id, frame);
+}
+
+template <class Id>
+void CellList::sort_into_cells(const Particles& P, const Ghosts& G, std::size_t ns, Id id,
+                               const CellFrame& f) {
+  const std::size_t n = P.size();
+  auto X = [&](std::size_t s) { return s < n ? P.x[s] : G.x[s - n]; };
+  auto Y = [&](std::size_t s) { return s < n ? P.y[s] : G.y[s - n]; };
+  auto Z = [&](std::size_t s) { return s < n ? P.z[s] : G.z[s - n]; };
+  cs_ = f.cs;
+  bx_ = f.bx, by_ = f.by, bz_ = f.bz;
+  ncx_ = f.ncx, ncy_ = f.ncy, ncz_ = f.ncz;
   keys_.resize(ns);
   order_.resize(ns);
   const CellGrid g = grid();
-  for (std::size_t s = 0; s < ns; ++s) {
-    const auto cx = static_cast<std::uint64_t>((X(s) - x0) / cs_);
-    const auto cy = static_cast<std::uint64_t>((Y(s) - y0) / cs_);
-    const auto cz = static_cast<std::uint64_t>((Z(s) - z0) / cs_);
-    keys_[s] = g.key_of(static_cast<std::int64_t>(std::min(cx, ncx_ - 1)),
+  for (std::size_t k = 0; k < ns; ++k) {
+    const std::size_t s = id(k);
+    const auto cx = static_cast<std::uint64_t>((X(s) - bx_) / cs_);
+    const auto cy = static_cast<std::uint64_t>((Y(s) - by_) / cs_);
+    const auto cz = static_cast<std::uint64_t>((Z(s) - bz_) / cs_);
+    keys_[k] = g.key_of(static_cast<std::int64_t>(std::min(cx, ncx_ - 1)),
                         static_cast<std::int64_t>(std::min(cy, ncy_ - 1)),
                         static_cast<std::int64_t>(std::min(cz, ncz_ - 1)));
-    order_[s] = static_cast<std::uint32_t>(s);
+    order_[k] = static_cast<std::uint32_t>(s);
   }
   const std::uint64_t ncell = ncx_ * ncy_ * ncz_;
   dense_ = ncell <= 8 * static_cast<std::uint64_t>(ns) + 65536;
@@ -128,7 +160,6 @@ std::optional<CellList::Escaped> CellList::build(const Particles& P, const Ghost
     sz_[k] = Z(s);
     sghost_[k] = s >= n;
   }
-  return std::nullopt;
 }
 
 }  // namespace hvi::sim::sph

@@ -51,6 +51,23 @@ struct CellGrid {
   }
 };
 
+// The box the cells cover: every slot must lie inside it.
+struct CellBox {
+  double x0, y0, z0, x1, y1, z1;
+};
+
+// The grid of cells of side h over a box, as CellList::build lays it: what a rank needs to
+// agree with the others on which cell a point falls in (halo.hpp).
+struct CellFrame {
+  double bx = 0.0, by = 0.0, bz = 0.0, cs = 1.0;
+  std::uint64_t ncx = 1, ncy = 1, ncz = 1;
+  // false: the box exceeds 2^20 cells along an axis (a particle escaped).
+  static std::optional<CellFrame> of(const CellBox& box, double h);
+  std::uint64_t cell_z(double z) const {
+    return std::min(static_cast<std::uint64_t>((z - bz) / cs), ncz - 1);
+  }
+};
+
 class CellList {
  public:
   // A particle so far from the others that the grid would exceed 2^20 cells along an axis:
@@ -61,6 +78,11 @@ class CellList {
   };
   // Sorts the particles and the ghosts into cells of side h.
   std::optional<Escaped> build(const Particles& particles, const Ghosts& ghosts, double h);
+  // The same for the particles of `subset` alone (ascending) and the ghosts, over `box`, which
+  // holds every slot of every rank: the cells are those of a build over all the ranks' slots, and
+  // a cell's slots are in the same order.
+  void build(const Particles& particles, const Ghosts& ghosts, double h,
+             const std::vector<std::uint32_t>& subset, const CellFrame& frame);
 
   CellGrid grid() const;
   std::size_t slots() const { return order_.size(); }
@@ -80,6 +102,9 @@ class CellList {
   std::int64_t cells_z() const { return static_cast<std::int64_t>(ncz_); }
 
  private:
+  template <class Id>
+  void sort_into_cells(const Particles& P, const Ghosts& G, std::size_t ns, Id id,
+                       const CellFrame& frame);
   std::vector<std::uint64_t> keys_, tk_;
   std::vector<std::uint32_t> order_, ti_, cursor_;
   std::vector<std::uint64_t> cell_key_;

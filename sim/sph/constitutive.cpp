@@ -45,7 +45,24 @@ void Constitutive::predict(const Particles& P, const Rates& R, const Driven& D, 
 }
 
 void Constitutive::finish(Particles& P, const Rates& R, const Driven& D, double half) {
-  std::visit([&](const auto& m) { finish_with(m, P, R, D, half); }, models_);
+  std::visit([&](const auto& m) { finish_with(m, P, R, D, half, nullptr); }, models_);
+}
+
+void Constitutive::finish(Particles& P, const Rates& R, const Driven& D, double half,
+                          const std::vector<std::uint32_t>& only) {
+  std::visit([&](const auto& m) { finish_with(m, P, R, D, half, &only); }, models_);
+}
+
+void Constitutive::pack_state(std::size_t i, double* out) const {
+  out[0] = y_hard_[i];
+  out[1] = static_cast<double>(failure_.mode[i]);
+  for (std::size_t k = 0; k < 3; ++k) out[2 + k] = failure_.crack_normal[3 * i + k];
+}
+
+void Constitutive::unpack_state(std::size_t i, const double* in) {
+  y_hard_[i] = in[0];
+  failure_.mode[i] = static_cast<models::FailureMode>(static_cast<int>(in[1]));
+  for (std::size_t k = 0; k < 3; ++k) failure_.crack_normal[3 * i + k] = in[2 + k];
 }
 
 template <class M>
@@ -130,19 +147,20 @@ void Constitutive::stress_rates(const PredictedState& Q, Rates& R,
 
 template <class M>
 void Constitutive::finish_with(const M& m, Particles& P, const Rates& R, const Driven& D,
-                               double half) {
+                               double half, const std::vector<std::uint32_t>* only) {
   using Str = typename M::strength_type;
   using Fail = typename M::failure_type;
   constexpr bool kStr = has_strength_v<Str>;
   constexpr bool kSoft = std::is_same_v<Fail, models::CrackSofteningFailure>;
   constexpr bool kFail = !std::is_same_v<Fail, models::NoFailure> && !kSoft;
-  const std::size_t n = P.size();
+  const std::size_t n = P.size(), count = only ? only->size() : n;
   // The energy the floor adds, per particle, summed below in index order: the same bits on
   // any thread count.
   floor_added_.assign(n, 0.0);
   std::size_t floored = 0;
 #pragma omp parallel for num_threads(threads_) schedule(static) reduction(+ : floored)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t at = 0; at < count; ++at) {
+    const std::size_t i = only ? (*only)[at] : at;
     const int mat = P.material[i];
     if (!D.moves(i)) {
       P.vx[i] += half * R.ax[i];
@@ -232,10 +250,11 @@ void Constitutive::finish_with(const M& m, Particles& P, const Rates& R, const D
       for (int k = 0; k < 6; ++k) P.s[k][i] = s[k];
     P.p[i] = p;
   }
+  floored_last_ = floored;
+  if (only) return;
   double floor_j = 0.0;
   for (double f : floor_added_) floor_j += f;
-  floor_energy_j_ += floor_j;
-  floor_events_ += floored;
+  add_floor(floor_j, floored);
 }
 
 void Constitutive::save_state(io::Archive& a) const {

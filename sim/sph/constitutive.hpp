@@ -38,6 +38,21 @@ class Constitutive {
   void stress_rates(const PredictedState& predicted, Rates& rates,
                     const std::vector<std::uint32_t>* only = nullptr) const;
   void finish(Particles& particles, const Rates& rates, const Driven& driven, double half);
+  // The same for the particles of `only` (ascending) alone. The floor's energy is not added to
+  // the total: floor_added(i) holds each one's, and the caller adds their sum in index order over
+  // every rank (add_floor), the bits of a whole finish.
+  void finish(Particles& particles, const Rates& rates, const Driven& driven, double half,
+              const std::vector<std::uint32_t>& only);
+  double floor_added(std::size_t i) const { return floor_added_[i]; }
+  std::size_t floored_last() const { return floored_last_; }
+  void add_floor(double energy_j, std::size_t events) {
+    floor_energy_j_ += energy_j;
+    floor_events_ += events;
+  }
+  // The per-particle state the models keep, as kStateWidth values (the records of halo.hpp).
+  static constexpr std::size_t kStateWidth = 5;
+  void pack_state(std::size_t i, double* out) const;
+  void unpack_state(std::size_t i, const double* in);
 
   bool has_strength() const { return sph::has_strength(models_); }
   const AnyModels& models() const { return models_; }
@@ -55,13 +70,15 @@ class Constitutive {
   void predict_with(const M& m, const Particles& P, const Rates& R, const Driven& D, double half,
                     PredictedState& Q, const std::uint8_t* only) const;
   template <class M>
-  void finish_with(const M& m, Particles& P, const Rates& R, const Driven& D, double half);
+  void finish_with(const M& m, Particles& P, const Rates& R, const Driven& D, double half,
+                   const std::vector<std::uint32_t>* only);
 
   AnyModels models_;
   std::array<models::ThermalTable, 2> thermal_;
   double floor_energy_j_ = 0.0;
   std::vector<double> floor_added_;  // scratch of finish: the floor's energy per particle
   std::size_t floor_events_ = 0;
+  std::size_t floored_last_ = 0;  // particle updates the floor raised in the last finish
   models::ArtificialStress artificial_stress_;
   bool crack_response_ = false;
   int threads_ = 1;

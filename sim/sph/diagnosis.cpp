@@ -43,6 +43,24 @@ void check_state(const Particles& P, std::size_t step, int threads) {
       bad = std::min(bad, i);
   }
   if (bad == n) return;
+  fail_unusable(P, step, bad);
+}
+
+std::optional<std::size_t> first_unusable(const Particles& P,
+                                          const std::vector<std::uint32_t>& list, int threads) {
+  const std::size_t m = list.size();
+  std::size_t bad = m;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(min : bad)
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t i = list[k];
+    if (!std::isfinite(sum_of_state(P, i)) || !(P.rho[i] > 0.0) || !std::isfinite(P.rho[i]))
+      bad = std::min(bad, k);
+  }
+  if (bad == m) return std::nullopt;
+  return list[bad];
+}
+
+void fail_unusable(const Particles& P, std::size_t step, std::size_t bad) {
   // Every quantity finite but their sum overflowed: name the sum.
   const auto q = bad_quantity(P, bad);
   if (q) fail_particle(P, step, bad, q->name, q->value);

@@ -8,8 +8,10 @@
 // does not stops the run before anything of that step reaches the disk.
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sim/sph/solver.hpp"
 
@@ -47,6 +49,12 @@ inline std::optional<BadQuantity> bad_quantity(const Particles& P, std::size_t i
 
 // Throws for the lowest-numbered particle whose state is unusable (bad_quantity), at `step`.
 void check_state(const Particles& P, std::size_t step, int threads);
+
+// The same test over the particles of `list` (ascending) alone: the first that fails, if any.
+std::optional<std::size_t> first_unusable(const Particles& P,
+                                          const std::vector<std::uint32_t>& list, int threads);
+// Throws check_state's NumericalError for particle i.
+[[noreturn]] void fail_unusable(const Particles& P, std::size_t step, std::size_t i);
 
 // "%.6g" of v, as the messages print numbers.
 std::string format_number(double v);

@@ -42,22 +42,33 @@ int axis_images(const MirrorAxis& a, double u, double reach, AxisImage* out) {
   return n;
 }
 
+namespace {
+
+void add_images(const Mirrors& m, const Particles& P, double reach, Ghosts& ghosts, std::size_t i) {
+  AxisImage iy[16], iz[16];
+  const int ny = axis_images(m.y, P.y[i], reach, iy);
+  const int nz = axis_images(m.z, P.z[i], reach, iz);
+  if (ny == 1 && nz == 1) return;
+  for (int a = 0; a < ny; ++a)
+    for (int b = 0; b < nz; ++b) {
+      if (a == 0 && b == 0) continue;
+      ghosts.add(static_cast<std::uint32_t>(i), P.x[i], iy[a].sign * P.y[i] + iy[a].offset,
+                 iz[b].sign * P.z[i] + iz[b].offset, iy[a].sign, iy[a].offset, iz[b].sign,
+                 iz[b].offset);
+    }
+}
+
+}  // namespace
+
 void Mirrors::add_ghosts(const Particles& P, double reach, Ghosts& ghosts) const {
   if (!any()) return;
-  AxisImage iy[16], iz[16];
-  const std::size_t n = P.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const int ny = axis_images(y, P.y[i], reach, iy);
-    const int nz = axis_images(z, P.z[i], reach, iz);
-    if (ny == 1 && nz == 1) continue;
-    for (int a = 0; a < ny; ++a)
-      for (int b = 0; b < nz; ++b) {
-        if (a == 0 && b == 0) continue;
-        ghosts.add(static_cast<std::uint32_t>(i), P.x[i], iy[a].sign * P.y[i] + iy[a].offset,
-                   iz[b].sign * P.z[i] + iz[b].offset, iy[a].sign, iy[a].offset, iz[b].sign,
-                   iz[b].offset);
-      }
-  }
+  for (std::size_t i = 0; i < P.size(); ++i) add_images(*this, P, reach, ghosts, i);
+}
+
+void Mirrors::add_ghosts(const Particles& P, double reach, Ghosts& ghosts,
+                         const std::vector<std::uint32_t>& subset) const {
+  if (!any()) return;
+  for (const std::uint32_t i : subset) add_images(*this, P, reach, ghosts, i);
 }
 
 void Mirrors::keep_inside(Particles& P, std::size_t i) const {

@@ -7,6 +7,9 @@
 //
 // Images of a coordinate u along one axis: a mirror u' = 2 lo - u (or 2 hi - u), and with two
 // planes (a column of width w) the periodic sequence of mirrors and translations by 2 w.
+#include <cstdint>
+#include <vector>
+
 #include "sim/sph/ghosts.hpp"
 #include "sim/sph/solver.hpp"
 
@@ -32,6 +35,10 @@ struct Mirrors {
   bool any() const { return y.any() || z.any(); }
   // Appends every image (other than the particle itself) within `reach` of the model.
   void add_ghosts(const Particles& particles, double reach, Ghosts& ghosts) const;
+  // The same for the particles of `subset` (ascending) alone: their ghosts in the order that
+  // the whole set's would have.
+  void add_ghosts(const Particles& particles, double reach, Ghosts& ghosts,
+                  const std::vector<std::uint32_t>& subset) const;
   // Reflects particle i back inside if it crossed a plane.
   void keep_inside(Particles& particles, std::size_t i) const;
 };

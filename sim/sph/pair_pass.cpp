@@ -123,9 +123,23 @@ detail::PassContext PairPass::context(const CellList& C, std::size_t n, Rates& R
   return ctx;
 }
 
+void PairPass::own(const CellList& C, std::uint64_t key0, std::uint64_t key1, std::size_t n) {
+  const CellGrid g = C.grid();
+  pending_ = false, restricted_ = false, owns_ = true;
+  first_cell_ = static_cast<std::size_t>(std::lower_bound(g.cell_key, g.cell_key + g.ncells, key0) -
+                                         g.cell_key);
+  last_cell_ = static_cast<std::size_t>(std::lower_bound(g.cell_key, g.cell_key + g.ncells, key1) -
+                                        g.cell_key);
+  first_slot_ = 0, last_slot_ = C.slots();
+  const auto& order = C.order();
+  computed_.clear();
+  for (std::size_t k = g.cell_start[first_cell_]; k < g.cell_start[last_cell_]; ++k)
+    if (order[k] < n) computed_.push_back(order[k]);
+}
+
 void PairPass::split(const CellList& C, const Ghosts& G, std::size_t n) {
   const std::size_t nc = C.occupied_cells(), ns = C.slots();
-  pending_ = false;
+  pending_ = false, owns_ = false;
   restricted_ = false;
   first_cell_ = 0, last_cell_ = nc, first_slot_ = 0, last_slot_ = ns;
   if (terms_.comm.serial()) return;
@@ -326,7 +340,7 @@ void PairPass::rates(const Particles& P, const PredictedState& Q, const Ghosts& 
     }
   }
   gather_pressure<Str, AS, XS, false>(C, n, R);
-  pending_ = !terms_.comm.serial();
+  pending_ = !terms_.comm.serial() && !terms_.halo;
 }
 
 }  // namespace hvi::sim::sph

@@ -50,6 +50,9 @@ struct PairTerms {
   // occupied cells, balanced by their cost (PairPass::balance), and the rates are exchanged
   // whole.
   par::Comm comm;
+  // The particles are distributed (halo.hpp): each rank holds current state only for its own
+  // particles and their halo, gathers its own cells (own()) and exchanges no rates.
+  bool halo = false;
   // The caller reads the predicted state of every particle (the viscosity switch's update):
   // the ranks then predict all of them, not only the slots their gather reads.
   bool predict_all = false;
@@ -74,9 +77,15 @@ class PairPass {
   // Each rate is computed by one rank with the operations of a one-rank run: the same bits.
   void split(const CellList& cells, const Ghosts& ghosts, std::size_t particles);
   const std::vector<std::uint8_t>* reads() const { return restricted_ ? &reads_ : nullptr; }
+  // In place of split() with distributed particles: this rank gathers the occupied cells of
+  // keys [key0, key1), and packs every slot of its cell list (its particles, their halo and
+  // ghosts).
+  void own(const CellList& cells, std::uint64_t key0, std::uint64_t key1, std::size_t particles);
   void run(bool strength, const Particles& particles, const PredictedState& predicted,
            const Ghosts& ghosts, const CellList& cells, const Driven& driven, Rates& rates);
-  const std::vector<std::uint32_t>* computed() const { return pending_ ? &computed_ : nullptr; }
+  const std::vector<std::uint32_t>* computed() const {
+    return pending_ || owns_ ? &computed_ : nullptr;
+  }
   void exchange(const CellList& cells, std::size_t particles, bool strength, Rates& rates);
 
  private:
@@ -123,6 +132,7 @@ class PairPass {
   bool restricted_ = false;                     // reads_ holds: several ranks, plain pass
   std::vector<std::uint8_t> reads_;             // per particle: its slot or a ghost is read
   bool pending_ = false;                        // rates gathered, not yet exchanged
+  bool owns_ = false;                           // own() set the range
   std::vector<std::uint32_t> computed_;         // this rank's cells' particles, slot order
   std::vector<double> mine_, all_;              // exchange buffers
   // balance(): per rank, the last step's time from split() to the exchange and its gather's

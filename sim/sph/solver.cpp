@@ -13,9 +13,12 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "core/error.hpp"
 #include "sim/scene_limits.hpp"
@@ -25,6 +28,7 @@
 #include "sim/sph/diagnosis.hpp"
 #include "sim/sph/fields.hpp"
 #include "sim/sph/ghosts.hpp"
+#include "sim/sph/halo.hpp"
 #include "sim/sph/lattice.hpp"
 #include "sim/sph/pair_pass.hpp"
 #include "sim/sph/sampling.hpp"
@@ -81,6 +85,9 @@ PairTerms pair_terms(const Scene& sc, int threads, const par::Comm& comm) {
   t.threads = threads;
   t.comm = comm;
   t.predict_all = sc.physics.viscosity_switched();  // its update reads every particle's c
+  // The corrected pass reads its neighbours' moments, 4 cell layers deep: it keeps to
+  // replicated particles.
+  t.halo = !comm.serial() && !t.kernel_correction;
   return t;
 }
 
@@ -116,7 +123,18 @@ class Solver::Impl {
     for (std::size_t i : driven.list) driven.flag[i] = 1;
     rates.reset(P.size());
     predicted.reset(P.size());
-    evaluate(0.0);
+    if (terms.halo) {
+      comm = options.comm;
+      halo.emplace(comm, P.size(), h, mirrors, threads);
+      // Every rank evaluates every particle once, so that all start current.
+      halo->assign_all(P);
+      evaluate_known(0.0, halo->frame(), true);
+      double smax = 0.0;
+      for (double v : rates.signal) smax = std::max(smax, v);
+      dt_stable = smax > 0 ? cfl * h / smax : std::numeric_limits<double>::infinity();
+    } else {
+      evaluate(0.0);
+    }
   }
 
   Scene scene;
@@ -135,6 +153,13 @@ class Solver::Impl {
   CellList cells;
   Driven driven;
   double boundary_work = 0.0;
+  // Distributed particles (halo.hpp): set when the ranks share the particles, not only the
+  // gather. fresh: every particle is current on this rank (always, on one rank).
+  par::Comm comm;
+  std::optional<Halo> halo;
+  bool fresh = true, fresh_all = true;
+  double busy_s = 0.0;         // this rank's compute time in the last step (the balance)
+  std::vector<double> shared;  // Halo::share's buffer
   double t = 0.0;
   std::size_t nsteps = 0;
   double dt_stable = 0.0;
@@ -158,10 +183,158 @@ class Solver::Impl {
     dt_stable = smax > 0 ? cfl * h / smax : std::numeric_limits<double>::infinity();
   }
 
-  void half_kick(double half, bool with_s) {
-    const std::size_t n = P.size();
+  // Rates at the current positions for the particles this rank knows (halo.hpp), gathered for
+  // its own cells (all: every cell, at setup).
+  void evaluate_known(double half, const CellFrame& frame, bool all) {
+    const auto& known = halo->known();
+    ghosts.clear();
+    mirrors.add_ghosts(P, 2.0 * h, ghosts, known);
+    cells.build(P, ghosts, h, known, frame);
+    const auto [k0, k1] =
+        all ? std::pair<std::uint64_t, std::uint64_t>{0, ~std::uint64_t{0}} : halo->own_keys();
+    pairs.own(cells, k0, k1, P.size());
+    constitutive.predict(P, rates, driven, half, predicted, &halo->known_flags());
+    const bool strength = constitutive.has_strength();
+    pairs.run(strength, P, predicted, ghosts, cells, driven, rates);
+    constitutive.stress_rates(predicted, rates, pairs.computed());
+  }
+
+  // The step of distributed particles: the owned ones are kicked and drifted, exchanged
+  // (halo.hpp), evaluated and finished; then one reduction agrees on the time step, on a
+  // failure and on whether the energy floor acted.
+  void advance_distributed(double dt) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const double comm0 = comm.traffic().seconds;
+    const double half = 0.5 * dt;
+    const std::vector<std::uint32_t>* own = &halo->owned();
+    half_kick(half, constitutive.has_strength(), own);
+    drift(dt, own);
+    const auto frame = halo->exchange(P, rates, constitutive, busy_s);
+    if (!frame) fail_escaped();
+    evaluate_known(half, *frame, false);
+    own = &halo->owned();
+    constitutive.finish(P, rates, driven, half, *own);
+    update_viscosity_scale(dt, own);
+    if (driven.active) {
+      share_driven_rates();
+      double w = 0.0;
+      for (std::size_t i : driven.list)
+        w -= dt * P.mass[i] *
+             (rates.ax[i] * P.vx[i] + rates.ay[i] * P.vy[i] + rates.az[i] * P.vz[i]);
+      boundary_work += w;
+    }
+    double smax = 0.0;
+    for (const std::uint32_t i : *own) smax = std::max(smax, rates.signal[i]);
+    const auto bad = detail::first_unusable(P, *own, threads);
+    busy_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
+             (comm.traffic().seconds - comm0);
+    constexpr double none = -std::numeric_limits<double>::infinity();
+    double agreed[3] = {smax, bad ? -static_cast<double>(*bad) : none,
+                        constitutive.floored_last() > 0 ? 1.0 : 0.0};
+    comm.max_in_place(agreed);
+    if (agreed[1] > none) {
+      const auto first = static_cast<std::size_t>(-agreed[1]);
+      std::string mine;
+      if (bad && *bad == first) {
+        try {
+          detail::fail_unusable(P, nsteps + 1, first);
+        } catch (const NumericalError& e) {
+          mine = e.what();
+        }
+      }
+      throw NumericalError(agreed_message(comm, bad && *bad == first, mine));
+    }
+    if (agreed[2] > 0.0) add_floor_of_all_ranks();
+    dt_stable = agreed[0] > 0 ? cfl * h / agreed[0] : std::numeric_limits<double>::infinity();
+    fresh = fresh_all = false;
+  }
+
+  // The driven particles' accelerations from their owners to every rank: the tie reads them
+  // all (driven_forces) and the boundary work sums over them.
+  void share_driven_rates() {
+    std::vector<double> mine;
+    for (const std::uint32_t i : halo->owned())
+      if (driven.flag[i])
+        mine.insert(mine.end(), {double(i), rates.ax[i], rates.ay[i], rates.az[i]});
+    halo->share(mine, shared);
+    for (std::size_t q = 0; q + 4 <= shared.size(); q += 4) {
+      const auto i = static_cast<std::size_t>(shared[q]);
+      rates.ax[i] = shared[q + 1], rates.ay[i] = shared[q + 2], rates.az[i] = shared[q + 3];
+    }
+  }
+
+  // The floor's energy of this step over every rank, summed in particle order as one rank
+  // sums it (constitutive.hpp): the particles it raised are few.
+  void add_floor_of_all_ranks() {
+    std::vector<double> mine;
+    for (const std::uint32_t i : halo->owned())
+      if (constitutive.floor_added(i) != 0.0)
+        mine.insert(mine.end(), {double(i), constitutive.floor_added(i)});
+    halo->share(mine, shared);
+    std::vector<std::pair<double, double>> all;
+    for (std::size_t q = 0; q + 2 <= shared.size(); q += 2)
+      all.emplace_back(shared[q], shared[q + 1]);
+    std::sort(all.begin(), all.end());
+    double sum = 0.0;
+    for (const auto& [i, e] : all) sum += e;
+    constitutive.add_floor(sum, all.size());
+  }
+
+  // A particle left the cell list's reach: the one farthest (L1) from the origin, as one rank
+  // names it.
+  [[noreturn]] void fail_escaped() {
+    double worst = -1.0;
+    std::size_t at = 0;
+    for (const std::uint32_t i : halo->owned()) {
+      const double d = std::abs(P.x[i]) + std::abs(P.y[i]) + std::abs(P.z[i]);
+      if (!(d <= worst)) worst = d, at = i;
+    }
+    double far = worst;
+    comm.max_in_place({&far, 1});
+    double first = worst == far ? static_cast<double>(at) : std::numeric_limits<double>::infinity();
+    comm.min_in_place({&first, 1});
+    const bool mine_is_first = worst == far && static_cast<double>(at) == first;
+    std::string mine;
+    if (mine_is_first) {
+      try {
+        detail::fail_particle(P, nsteps + 1, at, "position (escaped the domain)", worst);
+      } catch (const NumericalError& e) {
+        mine = e.what();
+      }
+    }
+    throw NumericalError(agreed_message(comm, mine_is_first, mine));
+  }
+
+  // Every particle's state current on this rank (a collective with distributed particles),
+  // with every rate and the models' state too when `whole`, and the cell list over them all,
+  // for the readers of the whole state.
+  void synchronize(bool whole) {
+    if (!halo || (whole ? fresh_all : fresh)) return;
+    halo->synchronize(P, rates, constitutive,
+                      whole ? Halo::Content::whole : Halo::Content::particles);
+    ghosts.clear();
+    mirrors.add_ghosts(P, 2.0 * h, ghosts);
+    cells.build(P, ghosts, h);
+    fresh = true;
+    fresh_all = whole;
+  }
+
+  void require_fresh(const char* what, bool whole = false) const {
+    if (!(whole ? fresh_all : fresh))
+      throw std::logic_error(std::string("sph::Solver::") + what +
+                             ": the particles are distributed; call synchronize() first");
+  }
+
+  // The particles `only` names (ascending), or all of them.
+  template <class F>
+  void for_particles(const std::vector<std::uint32_t>* only, F&& f) {
+    const std::size_t n = only ? only->size() : P.size();
 #pragma omp parallel for num_threads(threads) schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k < n; ++k) f(only ? std::size_t{(*only)[k]} : k);
+  }
+
+  void half_kick(double half, bool with_s, const std::vector<std::uint32_t>* only) {
+    for_particles(only, [&](std::size_t i) {
       if (!driven.moves(i)) {
         P.vx[i] += half * rates.ax[i];
         P.vy[i] += half * rates.ay[i];
@@ -171,32 +344,28 @@ class Solver::Impl {
       P.e[i] += half * rates.de[i];
       if (with_s)
         for (int k = 0; k < 6; ++k) P.s[k][i] += half * rates.sdot[k][i];
-    }
+    });
   }
 
   // The switch's scales after a step dt, from the compression rate -div v = drho / rho of
   // the rates just evaluated (models/viscosity.hpp).
-  void update_viscosity_scale(double dt) {
+  void update_viscosity_scale(double dt, const std::vector<std::uint32_t>* only) {
     if (!visc_switch.active()) return;
-    const std::size_t n = P.size();
-#pragma omp parallel for num_threads(threads) schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    for_particles(only, [&](std::size_t i) {
       const double rate = std::max(rates.drho[i] / P.rho[i], 0.0);
       P.viscosity_scale[i] = models::next_viscosity_scale(visc_switch, P.viscosity_scale[i], rate,
                                                           predicted.c[i], h, dt);
-    }
+    });
   }
 
-  void drift(double dt) {
-    const std::size_t n = P.size();
+  void drift(double dt, const std::vector<std::uint32_t>* only) {
     const bool planes = mirrors.any();
-#pragma omp parallel for num_threads(threads) schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    for_particles(only, [&](std::size_t i) {
       P.x[i] += dt * (P.vx[i] + rates.xsph_x[i]);
       P.y[i] += dt * (P.vy[i] + rates.xsph_y[i]);
       P.z[i] += dt * (P.vz[i] + rates.xsph_z[i]);
       if (planes) mirrors.keep_inside(P, i);
-    }
+    });
   }
 };
 
@@ -219,6 +388,7 @@ std::size_t Solver::size() const {
   return impl_->P.size();
 }
 const Particles& Solver::particles() const {
+  impl_->require_fresh("particles");
   return impl_->P;
 }
 double Solver::spacing() const {
@@ -239,12 +409,18 @@ void Solver::advance(double dt) {
   if (!(dt > 0) || !std::isfinite(dt))
     throw NumericalError("step " + std::to_string(s.nsteps + 1) + ": time step " +
                          detail::format_number(dt) + " is not positive");
+  if (s.halo) {
+    s.advance_distributed(dt);
+    s.t += dt;
+    ++s.nsteps;
+    return;
+  }
   const double half = 0.5 * dt;
-  s.half_kick(half, s.constitutive.has_strength());
-  s.drift(dt);
+  s.half_kick(half, s.constitutive.has_strength(), nullptr);
+  s.drift(dt, nullptr);
   s.evaluate(half);
   s.constitutive.finish(s.P, s.rates, s.driven, half);
-  s.update_viscosity_scale(dt);
+  s.update_viscosity_scale(dt, nullptr);
   if (s.driven.active) {
     double w = 0.0;
     for (std::size_t i : s.driven.list)
@@ -284,8 +460,20 @@ void for_each_array(Particles& P, Rates& R, F&& f) {
 
 }  // namespace
 
+void Solver::synchronize(bool whole) {
+  impl_->synchronize(whole);
+}
+bool Solver::distributed() const {
+  return impl_->halo.has_value();
+}
+std::size_t Solver::halo_records_sent() const {
+  return impl_->halo ? impl_->halo->sent_total() : 0;
+}
+
 void Solver::save_state(io::Archive& a) const {
-  Impl& s = *impl_;  // for_each_array hands out the arrays mutable; save only reads them
+  Impl& s = *impl_;
+  s.require_fresh("save_state",
+                  true);  // for_each_array hands out the arrays mutable; save only reads them
   for_each_array(s.P, s.rates,
                  [&](const char* name, const std::vector<double>& v) { a.put(sph_name(name), v); });
   a.put_integers("sph/material", s.P.material);
@@ -320,9 +508,12 @@ void Solver::load_state(const io::Archive& a) {
   s.mirrors.add_ghosts(s.P, 2.0 * s.h, s.ghosts);
   if (const auto escaped = s.cells.build(s.P, s.ghosts, s.h))
     throw InputError(a.where, "a particle outside the domain");
+  if (s.halo) s.halo->assign_all(s.P);
+  s.fresh = s.fresh_all = true;
 }
 
 EnergyBudget Solver::energy() const {
+  impl_->require_fresh("energy");
   const Particles& P = impl_->P;
   EnergyBudget b;
   for (std::size_t i = 0; i < P.size(); ++i) {
@@ -337,6 +528,7 @@ EnergyBudget Solver::energy() const {
 
 PointSample Solver::sample(double x, double y, double z) const {
   const Impl& s = *impl_;
+  s.require_fresh("sample");
   return sample_at(s.P, s.ghosts, s.cells, s.h, x, y, z);
 }
 

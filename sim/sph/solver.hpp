@@ -133,6 +133,17 @@ class Solver {
   // quantity = value") if a particle state becomes non-finite or unphysical;
   // nothing is written then.
   void advance(double dt);
+  // On several ranks the particles are distributed (sim/sph/halo.hpp): between two calls of
+  // synchronize() (a collective: every rank calls it at the same step) a rank holds current
+  // state only for its own particles and their halo, and particles(), energy() and sample()
+  // throw std::logic_error; save_state() needs a `whole` one (the rates and the models' state
+  // as well). On one rank (and with the kernel correction, whose ranks replicate the
+  // particles) every particle is always current and this does nothing.
+  void synchronize(bool whole = false);
+  // Whether the particles are distributed, and the particle records this rank has sent to
+  // others in the steps' exchanges so far (0 when they are not).
+  bool distributed() const;
+  std::size_t halo_records_sent() const;
   double time() const;
   std::size_t steps() const;
   std::size_t size() const;

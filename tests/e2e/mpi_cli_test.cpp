@@ -97,8 +97,54 @@ TEST_F(MpiCli, RunIsBitIdenticalOnOneTwoAndThreeRanks) {
               1e-6 * s2["exchange"]["bytes"].get<double>());
   EXPECT_GT(s2["exchange"]["calls_rank0"].get<double>(), s2["sph_steps"].get<double>());
   EXPECT_GE(s2["exchange"]["seconds_rank0"].get<double>(), 0.0);
+  // The corrected pass keeps replicated particles: no halo.
+  EXPECT_FALSE(s2["exchange"].contains("halo_particles_per_step"));
   // Rank 0 alone writes: nothing else appears beside the outputs.
   EXPECT_FALSE(fs::exists(two / "checkpoint.h5"));
+}
+
+// Without the kernel correction the particles are distributed (sim/sph/halo.hpp): each rank
+// owns the particles of a slab of cells and receives a halo two cells deep. 1 rank, 2 ranks of
+// 2 threads and 3 ranks give the same outputs, and 2 ranks send each other a part of the
+// particles a step, not every particle's rates. On 3 ranks this coarse scene has slabs a few
+// cells wide, so a rank's halo reaches past its neighbours' slabs.
+TEST_F(MpiCli, DistributedParticlesGiveTheBitsOfOneRank) {
+  const std::string plain = sets_ + " --set physics.kernel_correction=false";
+  const fs::path one = dir_ / "one", two = dir_ / "two", three = dir_ / "three";
+  ASSERT_EQ(run("run " + scene_ + plain + " --out " + one.string()).code, 0);
+  std::string two_threads = plain;
+  two_threads.replace(two_threads.find("--threads 1"), 11, "--threads 2");
+  Result r = mpirun(2, "run " + scene_ + two_threads + " --out " + two.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = mpirun(3, "run " + scene_ + plain + " --out " + three.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  expect_same_outputs(one, two);
+  expect_same_outputs(one, three);
+  const auto s2 = nlohmann::json::parse(slurp(two / "summary.json"));
+  const double particles = s2["particles"].get<double>();
+  ASSERT_TRUE(s2["exchange"].contains("halo_particles_per_step")) << s2["exchange"];
+  const double halo = s2["exchange"]["halo_particles_per_step"].get<double>();
+  EXPECT_GT(halo, 0.0);
+  EXPECT_LT(halo, particles);
+}
+
+// A checkpoint of distributed particles is the whole state: a run stopped on one rank
+// continues on three and ends with the uninterrupted run's outputs.
+TEST_F(MpiCli, DistributedCheckpointOfOneRankContinuesOnThree) {
+  const std::string plain = sets_ + " --set physics.kernel_correction=false";
+  const fs::path whole = dir_ / "whole", parts = dir_ / "parts";
+  ASSERT_EQ(run("run " + scene_ + plain + " --out " + whole.string()).code, 0);
+  std::vector<std::string> args{HVI_EXE, "run", scene_};
+  std::istringstream words(plain);
+  for (std::string w; words >> w;) args.push_back(w);
+  args.insert(args.end(), {"--out", parts.string()});
+  ASSERT_EQ(interrupt_when(args, parts / "snapshots" / "particles_00001.h5"), 130);
+  const Result r = mpirun(3, "run " + scene_ + plain + " --out " + parts.string() + " --restart " +
+                                 (parts / "checkpoint.h5").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(whole / "gauges.h5"), slurp(parts / "gauges.h5"));
+  EXPECT_EQ(slurp(whole / "arrivals.csv"), slurp(parts / "arrivals.csv"));
+  EXPECT_EQ(comparable_across_ranks(whole), comparable_across_ranks(parts));
 }
 
 // Two ranks predict and pack only the slots their cells' gather reads, unless the pass reads

@@ -1,0 +1,256 @@
+// Distributed SPH particles (halo.hpp).
+#include "sim/sph/halo.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace hvi::sim::sph {
+namespace {
+
+constexpr std::uint64_t kHaloColumns = 2;  // the 2h support in cells of h
+
+// The per-particle arrays of a record, in its order: the state, then (the step's exchange) the
+// rates the next prediction reads and the models' state, then (a whole record) the other rates.
+struct Record {
+  std::vector<std::vector<double>*> fields;
+  bool models = false;
+  std::vector<double>* L = nullptr;
+  std::size_t width = 0;  // values a record, the index included
+
+  Record(Particles& P, Rates& R, Halo::Content content) {
+    for (auto* v : {&P.x, &P.y, &P.z, &P.vx, &P.vy, &P.vz, &P.rho, &P.e, &P.p}) fields.push_back(v);
+    for (auto& c : P.s) fields.push_back(&c);
+    for (auto* v : {&P.eps_p, &P.damage, &P.temperature, &P.viscosity_scale}) fields.push_back(v);
+    if (content != Halo::Content::particles) {
+      models = true;
+      for (auto* v : {&R.ax, &R.ay, &R.az, &R.drho, &R.de}) fields.push_back(v);
+      for (auto& c : R.sdot) fields.push_back(&c);
+    }
+    if (content == Halo::Content::whole) {
+      for (auto* v : {&R.xsph_x, &R.xsph_y, &R.xsph_z, &R.signal}) fields.push_back(v);
+      L = &R.L;
+    }
+    width = 1 + fields.size() + (models ? Constitutive::kStateWidth : 0) + (L ? 9 : 0);
+  }
+  // Particle i's record at q (width values).
+  void pack(std::size_t i, const Constitutive& m, double* q) const {
+    *q++ = static_cast<double>(i);
+    for (const auto* f : fields) *q++ = (*f)[i];
+    if (models) m.pack_state(i, q), q += Constitutive::kStateWidth;
+    if (L)
+      for (std::size_t c = 0; c < 9; ++c) *q++ = (*L)[9 * i + c];
+  }
+  void append(std::size_t i, const Constitutive& m, std::vector<double>& out) const {
+    const std::size_t at = out.size();
+    out.resize(at + width);
+    pack(i, m, out.data() + at);
+  }
+  // The record at `q`; returns its particle.
+  std::size_t unpack(const double* q, Constitutive& m) const {
+    const auto i = static_cast<std::size_t>(*q++);
+    for (auto* f : fields) (*f)[i] = *q++;
+    if (models) m.unpack_state(i, q), q += Constitutive::kStateWidth;
+    if (L)
+      for (std::size_t c = 0; c < 9; ++c) (*L)[9 * i + c] = *q++;
+    return i;
+  }
+};
+
+// The box of the particles of `list` and of their mirror images, as CellList::build's over
+// them and their ghosts.
+CellBox box_of(const Particles& P, const Mirrors& m, double reach,
+               const std::vector<std::uint32_t>& list) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  CellBox b{inf, inf, inf, -inf, -inf, -inf};
+  AxisImage img[16];
+  for (const std::uint32_t i : list) {
+    b.x0 = std::min(b.x0, P.x[i]), b.x1 = std::max(b.x1, P.x[i]);
+    const int ny = axis_images(m.y, P.y[i], reach, img);
+    for (int a = 0; a < ny; ++a) {
+      const double y = img[a].sign * P.y[i] + img[a].offset;
+      b.y0 = std::min(b.y0, y), b.y1 = std::max(b.y1, y);
+    }
+    const int nz = axis_images(m.z, P.z[i], reach, img);
+    for (int a = 0; a < nz; ++a) {
+      const double z = img[a].sign * P.z[i] + img[a].offset;
+      b.z0 = std::min(b.z0, z), b.z1 = std::max(b.z1, z);
+    }
+  }
+  return b;
+}
+
+}  // namespace
+
+Halo::Halo(const par::Comm& comm, std::size_t particles, double h, const Mirrors& mirrors,
+           int threads)
+    : comm_(comm), reach_(2.0 * h), mirrors_(mirrors), threads_(threads) {
+  const auto ranks = static_cast<std::size_t>(comm_.size());
+  busy_s_.assign(ranks, 0.0);
+  owned_count_.assign(ranks, 0.0);
+  known_flag_.assign(particles, 1);
+  send_.resize(ranks);
+}
+
+int Halo::columns(const Particles& P, std::size_t i, std::uint64_t* out) const {
+  AxisImage img[16];
+  const int nz = axis_images(mirrors_.z, P.z[i], reach_, img);
+  for (int a = 0; a < nz; ++a) out[a] = frame_.cell_z(img[a].sign * P.z[i] + img[a].offset);
+  return nz;
+}
+
+std::pair<std::uint64_t, std::uint64_t> Halo::own_keys() const {
+  const auto me = static_cast<std::size_t>(comm_.rank());
+  const std::uint64_t plane = frame_.ncx * frame_.ncy;
+  return {bounds_[me] * plane, bounds_[me + 1] * plane};
+}
+
+void Halo::split(const std::vector<double>& cost) {
+  const auto ranks = static_cast<std::size_t>(comm_.size());
+  const std::vector<double> shares(ranks, 1.0 / static_cast<double>(ranks));
+  bounds_ = par::split_by_shares(cost, shares);
+  slab_z_.resize(ranks);
+  for (std::size_t r = 0; r < ranks; ++r)
+    slab_z_[r] = frame_.bz + static_cast<double>(bounds_[r]) * frame_.cs;
+}
+
+void Halo::assign_all(const Particles& P) {
+  const std::size_t n = P.size();
+  known_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) known_[i] = static_cast<std::uint32_t>(i);
+  known_flag_.assign(n, 1);
+  const auto frame = CellFrame::of(box_of(P, mirrors_, reach_, known_), reach_ / 2.0);
+  frame_ = frame ? *frame : CellFrame{};
+  std::vector<double> count(frame_.ncz, 0.0);
+  for (std::size_t i = 0; i < n; ++i) count[frame_.cell_z(P.z[i])] += 1.0;
+  split(count);
+  timed_ = false;
+  const auto me = static_cast<std::size_t>(comm_.rank());
+  owned_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint64_t c = frame_.cell_z(P.z[i]);
+    if (c >= bounds_[me] && c < bounds_[me + 1]) owned_.push_back(static_cast<std::uint32_t>(i));
+  }
+}
+
+std::optional<CellFrame> Halo::exchange(Particles& P, Rates& R, Constitutive& models,
+                                        double busy_s) {
+  const std::size_t n = P.size();
+  const auto ranks = static_cast<std::size_t>(comm_.size());
+  const auto me = static_cast<std::size_t>(comm_.rank());
+  // 1. The frame: the box of every rank's particles and images (a minimum, exact).
+  const CellBox b = box_of(P, mirrors_, reach_, owned_);
+  double box[6] = {b.x0, b.y0, b.z0, -b.x1, -b.y1, -b.z1};
+  comm_.min_in_place(box);
+  const auto frame =
+      CellFrame::of({box[0], box[1], box[2], -box[3], -box[4], -box[5]}, reach_ / 2.0);
+  if (!frame) return std::nullopt;
+  frame_ = *frame;
+  // 2. The columns' particle counts and the ranks' timings (sums of integers and of one
+  // non-zero term each: exact), then the slabs.
+  const std::size_t nz = frame_.ncz;
+  std::vector<double> tally(nz + 2 * ranks, 0.0);
+  for (const std::uint32_t i : owned_) tally[frame_.cell_z(P.z[i])] += 1.0;
+  tally[nz + me] = busy_s;
+  tally[nz + ranks + me] = static_cast<double>(owned_.size());
+  comm_.sum_in_place(tally);
+  bool every_rank_timed = true;
+  for (std::size_t r = 0; r < ranks; ++r) every_rank_timed = every_rank_timed && tally[nz + r] > 0;
+  std::vector<double> cost(tally.begin(), tally.begin() + static_cast<std::ptrdiff_t>(nz));
+  if (every_rank_timed) {
+    // Timings are halved into the last ones' (noise); a column costs its particles times the
+    // time per particle of the rank whose slab held it.
+    std::vector<double> per_particle(ranks, 0.0);
+    double mean = 0.0, all = 0.0;
+    for (std::size_t r = 0; r < ranks; ++r) {
+      busy_s_[r] = timed_ ? 0.5 * (busy_s_[r] + tally[nz + r]) : tally[nz + r];
+      owned_count_[r] = tally[nz + ranks + r];
+      mean += busy_s_[r], all += owned_count_[r];
+    }
+    mean = all > 0 ? mean / all : 0.0;
+    for (std::size_t r = 0; r < ranks; ++r)
+      per_particle[r] = owned_count_[r] > 0 ? busy_s_[r] / owned_count_[r] : mean;
+    for (std::size_t c = 0; c < nz; ++c) {
+      const double z = frame_.bz + (static_cast<double>(c) + 0.5) * frame_.cs;
+      const auto at = std::upper_bound(slab_z_.begin(), slab_z_.end(), z);
+      const std::size_t r =
+          at == slab_z_.begin() ? 0 : static_cast<std::size_t>(at - slab_z_.begin() - 1);
+      cost[c] *= per_particle[r];
+    }
+    timed_ = true;
+  }
+  split(cost);
+  // 3. Each owned particle to every rank whose slab or halo holds it or an image of it.
+  for (auto& s : send_) s.clear();
+  const Record rec(P, R, Content::step);
+  std::vector<std::uint8_t> keep(n, 0);
+  std::uint64_t col[16];
+  for (const std::uint32_t i : owned_) {
+    const int nc = columns(P, i, col);
+    for (std::size_t r = 0; r < ranks; ++r) {
+      const std::uint64_t lo = bounds_[r] > kHaloColumns ? bounds_[r] - kHaloColumns : 0;
+      const std::uint64_t hi = bounds_[r + 1] + kHaloColumns;
+      bool reads = false;
+      for (int a = 0; a < nc && !reads; ++a) reads = col[a] >= lo && col[a] < hi;
+      if (!reads) continue;
+      if (r == me)
+        keep[i] = 1;
+      else
+        rec.append(i, models, send_[r]);
+    }
+  }
+  out_.clear();
+  out_counts_.assign(ranks, 0);
+  for (std::size_t r = 0; r < ranks; ++r) {
+    out_.insert(out_.end(), send_[r].begin(), send_[r].end());
+    out_counts_[r] = send_[r].size();
+  }
+  comm_.alltoallv(out_, out_counts_, in_, in_counts_);
+  sent_last_ = out_.size() / rec.width, received_last_ = in_.size() / rec.width;
+  sent_total_ += sent_last_;
+  for (std::size_t q = 0; q + rec.width <= in_.size(); q += rec.width)
+    keep[rec.unpack(in_.data() + q, models)] = 1;
+  // 4. What this rank knows and owns now.
+  known_flag_.swap(keep);
+  known_.clear();
+  owned_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!known_flag_[i]) continue;
+    known_.push_back(static_cast<std::uint32_t>(i));
+    const std::uint64_t c = frame_.cell_z(P.z[i]);
+    if (c >= bounds_[me] && c < bounds_[me + 1]) owned_.push_back(static_cast<std::uint32_t>(i));
+  }
+  return frame_;
+}
+
+void Halo::share(std::span<const double> mine, std::vector<double>& all) {
+  const auto ranks = static_cast<std::size_t>(comm_.size());
+  std::vector<double> counts(ranks, 0.0);
+  counts[static_cast<std::size_t>(comm_.rank())] = static_cast<double>(mine.size());
+  comm_.sum_in_place(counts);
+  std::vector<std::size_t> n(ranks);
+  std::size_t total = 0;
+  for (std::size_t r = 0; r < ranks; ++r) total += n[r] = static_cast<std::size_t>(counts[r]);
+  all.resize(total);
+  comm_.allgatherv(mine, n, all);
+}
+
+void Halo::synchronize(Particles& P, Rates& R, Constitutive& models, Content content) {
+  const Record rec(P, R, content);
+  out_.resize(owned_.size() * rec.width);
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::size_t k = 0; k < owned_.size(); ++k)
+    rec.pack(owned_[k], models, out_.data() + k * rec.width);
+  share(out_, in_);
+  const std::size_t records = in_.size() / rec.width;
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::size_t k = 0; k < records; ++k) rec.unpack(in_.data() + k * rec.width, models);
+}
+
+std::string agreed_message(const par::Comm& comm, bool mine_is_first, const std::string& mine) {
+  double root = mine_is_first ? comm.rank() : std::numeric_limits<double>::infinity();
+  comm.min_in_place({&root, 1});
+  return comm.broadcast(mine, static_cast<int>(root));
+}
+
+}  // namespace hvi::sim::sph
