@@ -126,9 +126,11 @@ class Solver::Impl {
     if (terms.halo) {
       comm = options.comm;
       halo.emplace(comm, P.size(), h, mirrors, threads);
-      // Every rank evaluates every particle once, so that all start current.
+      // Each rank evaluates its own particles, and all of them become current everywhere.
       halo->assign_all(P);
-      evaluate_known(0.0, halo->frame(), true);
+      evaluate_known(0.0, halo->frame());
+      fresh = fresh_all = false;
+      synchronize(true);
       double smax = 0.0;
       for (double v : rates.signal) smax = std::max(smax, v);
       dt_stable = smax > 0 ? cfl * h / smax : std::numeric_limits<double>::infinity();
@@ -158,8 +160,8 @@ class Solver::Impl {
   par::Comm comm;
   std::optional<Halo> halo;
   bool fresh = true, fresh_all = true;
-  double busy_s = 0.0;         // this rank's compute time in the last step (the balance)
-  std::vector<double> shared;  // Halo::share's buffer
+  double busy_s = 0.0;  // this rank's compute time in the last step (the balance)
+  std::vector<double> shared, shared_mine;  // Halo::share's buffers
   double t = 0.0;
   std::size_t nsteps = 0;
   double dt_stable = 0.0;
@@ -183,20 +185,20 @@ class Solver::Impl {
     dt_stable = smax > 0 ? cfl * h / smax : std::numeric_limits<double>::infinity();
   }
 
-  // Rates at the current positions for the particles this rank knows (halo.hpp), gathered for
-  // its own cells (all: every cell, at setup).
-  void evaluate_known(double half, const CellFrame& frame, bool all) {
+  // Rates at the current positions of this rank's own particles, from the particles it knows
+  // (halo.hpp).
+  void evaluate_known(double half, const CellFrame& frame) {
     const auto& known = halo->known();
     ghosts.clear();
     mirrors.add_ghosts(P, 2.0 * h, ghosts, known);
     cells.build(P, ghosts, h, known, frame);
-    const auto [k0, k1] =
-        all ? std::pair<std::uint64_t, std::uint64_t>{0, ~std::uint64_t{0}} : halo->own_keys();
+    const auto [k0, k1] = halo->own_keys();
     pairs.own(cells, k0, k1, P.size());
     constitutive.predict(P, rates, driven, half, predicted, &halo->known_flags());
     const bool strength = constitutive.has_strength();
     pairs.run(strength, P, predicted, ghosts, cells, driven, rates);
-    constitutive.stress_rates(predicted, rates, pairs.computed());
+    // The owned particles are those of the own cells, in ascending order (memory order).
+    constitutive.stress_rates(predicted, rates, &halo->owned());
   }
 
   // The step of distributed particles: the owned ones are kicked and drifted, exchanged
@@ -211,7 +213,7 @@ class Solver::Impl {
     drift(dt, own);
     const auto frame = halo->exchange(P, rates, constitutive, busy_s);
     if (!frame) fail_escaped();
-    evaluate_known(half, *frame, false);
+    evaluate_known(half, *frame);
     own = &halo->owned();
     constitutive.finish(P, rates, driven, half, *own);
     update_viscosity_scale(dt, own);
