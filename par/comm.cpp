@@ -149,6 +149,7 @@ void Comm::min_in_place(std::span<double> values) const {
   reduce_in_place(values, MPI_MIN);
   count(values.size(), values.size(), seconds_since(t0));
 #else
+  (void)values;
   no_mpi();
 #endif
 }
@@ -160,6 +161,7 @@ void Comm::max_in_place(std::span<double> values) const {
   reduce_in_place(values, MPI_MAX);
   count(values.size(), values.size(), seconds_since(t0));
 #else
+  (void)values;
   no_mpi();
 #endif
 }
@@ -171,6 +173,7 @@ void Comm::sum_in_place(std::span<double> values) const {
   reduce_in_place(values, MPI_SUM);
   count(values.size(), values.size(), seconds_since(t0));
 #else
+  (void)values;
   no_mpi();
 #endif
 }

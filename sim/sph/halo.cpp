@@ -8,8 +8,6 @@
 namespace hvi::sim::sph {
 namespace {
 
-constexpr std::uint64_t kHaloColumns = 2;  // the 2h support in cells of h
-
 // The per-particle arrays of a record, in its order: the state, then (the step's exchange) the
 // rates the next prediction reads and the models' state, then (a whole record) the other rates.
 struct Record {
@@ -83,8 +81,12 @@ CellBox box_of(const Particles& P, const Mirrors& m, double reach,
 }  // namespace
 
 Halo::Halo(const par::Comm& comm, std::size_t particles, double h, const Mirrors& mirrors,
-           int threads)
-    : comm_(comm), reach_(2.0 * h), mirrors_(mirrors), threads_(threads) {
+           int threads, std::uint64_t halo_columns)
+    : comm_(comm),
+      reach_(2.0 * h),
+      mirrors_(mirrors),
+      threads_(threads),
+      halo_columns_(halo_columns) {
   const auto ranks = static_cast<std::size_t>(comm_.size());
   busy_s_.assign(ranks, 0.0);
   owned_count_.assign(ranks, 0.0);
@@ -188,8 +190,8 @@ std::optional<CellFrame> Halo::exchange(Particles& P, Rates& R, Constitutive& mo
   for (const std::uint32_t i : owned_) {
     const int nc = columns(P, i, col);
     for (std::size_t r = 0; r < ranks; ++r) {
-      const std::uint64_t lo = bounds_[r] > kHaloColumns ? bounds_[r] - kHaloColumns : 0;
-      const std::uint64_t hi = bounds_[r + 1] + kHaloColumns;
+      const std::uint64_t lo = bounds_[r] > halo_columns_ ? bounds_[r] - halo_columns_ : 0;
+      const std::uint64_t hi = bounds_[r + 1] + halo_columns_;
       bool reads = false;
       for (int a = 0; a < nc && !reads; ++a) reads = col[a] >= lo && col[a] < hi;
       if (!reads) continue;

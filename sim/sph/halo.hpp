@@ -14,7 +14,8 @@
 //   particles whose cell has z index in [lo_r, hi_r): the occupied z columns split by their
 //   cost (particles times each rank's measured time per particle; par::split_by_shares).
 // - Rank r knows, besides its own, every particle that lies, or has a mirror image (the ghosts
-//   of mirrors.hpp) that lies, in columns [lo_r - 2, hi_r + 2): the 2h support in cells of h.
+//   of mirrors.hpp) that lies, in columns [lo_r - d, hi_r + d): d = 2, the 2h support in cells
+//   of h, or 4 with the kernel correction (its moments read the neighbours of neighbours).
 //   Each particle's previous owner sends it there (its state, its rates, its models' state), so
 //   ownership moves with it. known() is ascending: a cell list over it sorts a cell's slots as a
 //   whole build does, and every sum of the pair pass takes the operands of a one-rank run in
@@ -41,7 +42,11 @@ namespace hvi::sim::sph {
 
 class Halo {
  public:
-  Halo(const par::Comm& comm, std::size_t particles, double h, const Mirrors& mirrors, int threads);
+  // halo_columns: how deep the halo reaches past the slab, in cells of h: 2 for the 2h support;
+  // 4 with the kernel correction, whose pair terms read the neighbours' moments, which read
+  // theirs.
+  Halo(const par::Comm& comm, std::size_t particles, double h, const Mirrors& mirrors, int threads,
+       std::uint64_t halo_columns);
 
   // What a record carries: the particles' state (Particles); with the rates the next prediction
   // reads and the models' state (a step's exchange); or every rate as well (a checkpoint).
@@ -83,6 +88,7 @@ class Halo {
   double reach_ = 0.0;  // 2h: the ghosts' reach
   Mirrors mirrors_;
   int threads_ = 1;
+  std::uint64_t halo_columns_ = 2;
   CellFrame frame_;
   std::vector<std::size_t> bounds_;  // z column bounds of the ranks' slabs, size() + 1
   std::vector<double> slab_z_;       // the slabs' lower bounds in z (m), for the next balance

@@ -45,8 +45,13 @@ void PairPass::correct_kernel(const PredictedState& Q, const Ghosts& G, const Ce
     }
   }
   rows_cached_ = true;
+  const auto& order = C.order();
+  // The particles of the cell list (on one rank all of them; with distributed particles this
+  // rank's own and halo ones), in slot order: each B depends on its particle alone.
 #pragma omp parallel for num_threads(terms_.threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t k = 0; k < ns; ++k) {
+    if (order[k] >= n) continue;
+    const std::size_t i = order[k];
     double* b = &inverse_[6 * i];
     // A driven particle's kernel is cut by the tie, not by a free face: the FE
     // beyond carries the stiffness its missing neighbours would.
@@ -81,7 +86,6 @@ void PairPass::correct_kernel(const PredictedState& Q, const Ghosts& G, const Ce
     pressure_.resize(ns);
     for (auto& v : slot_inverse_) v.resize(ns);
   }
-  const auto& order = C.order();
 #pragma omp parallel for num_threads(terms_.threads) schedule(static)
   for (std::size_t k = 0; k < ns; ++k) {
     const std::size_t s = order[k];

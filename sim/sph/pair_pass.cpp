@@ -4,7 +4,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <chrono>
 #include <limits>
 
 #include "sim/models/kernel.hpp"
@@ -123,181 +122,22 @@ detail::PassContext PairPass::context(const CellList& C, std::size_t n, Rates& R
   return ctx;
 }
 
-void PairPass::own(const CellList& C, std::uint64_t key0, std::uint64_t key1, std::size_t n) {
+void PairPass::cover_all(const CellList& C) {
+  first_cell_ = 0, last_cell_ = C.occupied_cells();
+  first_slot_ = 0, last_slot_ = C.slots();
+}
+
+void PairPass::cover(const CellList& C, std::uint64_t key0, std::uint64_t key1) {
   const CellGrid g = C.grid();
-  pending_ = false, restricted_ = false, owns_ = true;
   first_cell_ = static_cast<std::size_t>(std::lower_bound(g.cell_key, g.cell_key + g.ncells, key0) -
                                          g.cell_key);
   last_cell_ = static_cast<std::size_t>(std::lower_bound(g.cell_key, g.cell_key + g.ncells, key1) -
                                         g.cell_key);
   first_slot_ = 0, last_slot_ = C.slots();
-  const auto& order = C.order();
-  computed_.clear();
-  for (std::size_t k = g.cell_start[first_cell_]; k < g.cell_start[last_cell_]; ++k)
-    if (order[k] < n) computed_.push_back(order[k]);
-}
-
-void PairPass::split(const CellList& C, const Ghosts& G, std::size_t n) {
-  const std::size_t nc = C.occupied_cells(), ns = C.slots();
-  pending_ = false, owns_ = false;
-  restricted_ = false;
-  first_cell_ = 0, last_cell_ = nc, first_slot_ = 0, last_slot_ = ns;
-  if (terms_.comm.serial()) return;
-  split_at_ = std::chrono::steady_clock::now();
-  // A cell's gather costs about its particles times their neighbours. The particles weigh it
-  // (ghost slots cost nothing); balance() learns the rest from the ranks' timings. (Weighing by
-  // the stencil's slots as well cost 25 row searches a cell, too slow once debris spreads the
-  // grid thin.)
-  const CellGrid g = C.grid();
-  const auto& order = C.order();
-  std::vector<double> weight(nc, 0.0);
-  for (std::size_t c = 0; c < nc; ++c)
-    for (std::size_t k = g.cell_start[c]; k < g.cell_start[c + 1]; ++k)
-      if (order[k] < n) weight[c] += 1.0;
-  balance(g, weight);
-  const auto r = static_cast<std::size_t>(terms_.comm.rank());
-  first_cell_ = cell_bounds_[r], last_cell_ = cell_bounds_[r + 1];
-  computed_.clear();
-  for (std::size_t k = g.cell_start[first_cell_]; k < g.cell_start[last_cell_]; ++k)
-    if (order[k] < n) computed_.push_back(order[k]);
-  // The corrected pass's moments read every slot; so does a caller that predicts all.
-  if (terms_.kernel_correction || terms_.predict_all) return;
-  restricted_ = true;
-  reads_.assign(n, 0);
-  if (first_cell_ == last_cell_) {
-    first_slot_ = last_slot_ = 0;
-    return;
-  }
-  // The stencil of the cell of key K (pair_kernel.hpp's stencil_rows) lies within K -+ reach.
-  const auto reach = static_cast<std::uint64_t>(2 * g.ncx * g.ncy + 2 * g.ncx + 2);
-  const std::uint64_t k0 = g.cell_key[first_cell_], k1 = g.cell_key[last_cell_ - 1];
-  const std::uint64_t lo = k0 > reach ? k0 - reach : 0, hi = k1 + reach;
-  const auto* b = std::lower_bound(g.cell_key, g.cell_key + nc, lo);
-  const auto* e = std::upper_bound(b, g.cell_key + nc, hi);
-  first_slot_ = g.cell_start[b - g.cell_key], last_slot_ = g.cell_start[e - g.cell_key];
-  for (std::size_t k = first_slot_; k < last_slot_; ++k) {
-    const std::size_t s = order[k];
-    reads_[s < n ? s : G.source[s - n]] = 1;
-  }
-}
-
-// The weights alone balance the gathers only as far as they predict their cost, and a rank's
-// share of the rate evaluation is more than its gather (its predict and pack reach 2 cell layers
-// past its cells). So once every rank has timed a step, a cell's cost is its weight times the
-// gather time per weight of the rank whose range held its key, and each rank's share of the
-// total is set so that its gather and the rest of its evaluation (split() to the exchange, less
-// the gather) end together. Work outside the evaluation (the FE, rank 0's outputs) is not
-// timed: the other collectives would time the waits for it too. Timings are halved into the
-// last ones' (noise) and travel with the rates, so every rank computes the same split. The
-// split does not change any rate, only which rank computes it.
-void PairPass::balance(const CellGrid& g, const std::vector<double>& weight) {
-  const std::size_t nc = weight.size();
-  const auto ranks = static_cast<std::size_t>(terms_.comm.size());
-  std::vector<double> cost = weight, shares(ranks, 1.0 / static_cast<double>(ranks));
-  if (balanced_) {
-    double all_gather = 0.0, all_weight = 0.0;
-    for (std::size_t r = 0; r < ranks; ++r) all_gather += gather_s_[r], all_weight += weight_of_[r];
-    const double mean = all_weight > 0.0 ? all_gather / all_weight : 0.0;
-    std::vector<double> density(ranks, mean);
-    for (std::size_t r = 0; r < ranks; ++r)
-      if (weight_of_[r] > 0.0 && gather_s_[r] > 0.0) density[r] = gather_s_[r] / weight_of_[r];
-    double total = 0.0;
-    for (std::size_t c = 0; c < nc; ++c) {
-      const auto at = std::upper_bound(first_key_.begin(), first_key_.end(), g.cell_key[c]);
-      const auto r =
-          at == first_key_.begin() ? 0 : static_cast<std::size_t>(at - first_key_.begin() - 1);
-      cost[c] = weight[c] * density[r];
-      total += cost[c];
-    }
-    std::vector<double> rest(ranks);  // each rank's evaluation less its gather
-    double all_rest = 0.0;
-    for (std::size_t r = 0; r < ranks; ++r)
-      all_rest += rest[r] = std::max(busy_s_[r] - gather_s_[r], 0.0);
-    const double end = (all_rest + total) / static_cast<double>(ranks);
-    double sum = 0.0;
-    for (std::size_t r = 0; r < ranks; ++r) sum += shares[r] = std::max(end - rest[r], 0.0);
-    if (sum > 0.0 && total > 0.0)
-      for (auto& x : shares) x /= sum;
-    else
-      cost = weight, std::fill(shares.begin(), shares.end(), 1.0 / static_cast<double>(ranks));
-  }
-  cell_bounds_ = par::split_by_shares(cost, shares);
-  first_key_.assign(ranks, std::numeric_limits<std::uint64_t>::max());
-  weight_of_.assign(ranks, 0.0);
-  for (std::size_t r = 0; r < ranks; ++r) {
-    if (cell_bounds_[r] < nc) first_key_[r] = g.cell_key[cell_bounds_[r]];
-    for (std::size_t c = cell_bounds_[r]; c < cell_bounds_[r + 1]; ++c) weight_of_[r] += weight[c];
-  }
-}
-
-void PairPass::exchange(const CellList& C, std::size_t n, bool strength, Rates& R) {
-  if (!pending_) return;
-  exchange_rates(C, n, strength, strength, R);
-  pending_ = false;
-}
-
-void PairPass::exchange_rates(const CellList& C, std::size_t n, bool strength, bool with_sdot,
-                              Rates& R) {
-  if (terms_.comm.serial()) return;
-  const double busy =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - split_at_).count();
-  const bool xsph = terms_.xsph;
-  const CellGrid g = C.grid();
-  const auto& order = C.order();
-  std::vector<double*> one{R.drho.data(), R.ax.data(), R.ay.data(),
-                           R.az.data(),   R.de.data(), R.signal.data()};
-  if (xsph)
-    for (double* f : {R.xsph_x.data(), R.xsph_y.data(), R.xsph_z.data()}) one.push_back(f);
-  if (with_sdot)
-    for (auto& c : R.sdot) one.push_back(c.data());
-  const std::size_t width = one.size() + (strength ? 9 : 0);
-  // The particles of rank r's cells, in slot order: the layout of its share of the exchange.
-  auto for_each_particle = [&](std::size_t r, auto&& f) {
-    for (std::size_t k = g.cell_start[cell_bounds_[r]]; k < g.cell_start[cell_bounds_[r + 1]]; ++k)
-      if (order[k] < n) f(static_cast<std::size_t>(order[k]));
-  };
-  const auto ranks = static_cast<std::size_t>(terms_.comm.size());
-  std::vector<std::size_t> counts(ranks, 0);
-  for (std::size_t r = 0; r < ranks; ++r) for_each_particle(r, [&](std::size_t) { ++counts[r]; });
-  // Each rank's block ends with its two timings (balance()).
-  for (auto& c : counts) c = c * width + 2;
-  const auto me = static_cast<std::size_t>(terms_.comm.rank());
-  mine_.resize(counts[me]);
-  std::size_t q = 0;
-  for_each_particle(me, [&](std::size_t i) {
-    for (double* f : one) mine_[q++] = f[i];
-    if (strength)
-      for (int c = 0; c < 9; ++c) mine_[q++] = R.L[9 * i + static_cast<std::size_t>(c)];
-  });
-  mine_[q++] = busy, mine_[q++] = gather_time_s_;
-  std::size_t total = 0;
-  for (auto c : counts) total += c;
-  all_.resize(total);
-  terms_.comm.allgatherv(mine_, counts, all_);
-  q = 0;
-  bool every_rank_timed = true;
-  busy_s_.resize(ranks), gather_s_.resize(ranks);
-  for (std::size_t r = 0; r < ranks; ++r) {
-    if (r == me) {
-      q += counts[r] - 2;
-    } else {
-      for_each_particle(r, [&](std::size_t i) {
-        for (double* f : one) f[i] = all_[q++];
-        if (strength)
-          for (int c = 0; c < 9; ++c) R.L[9 * i + static_cast<std::size_t>(c)] = all_[q++];
-      });
-    }
-    const double b = all_[q++], gt = all_[q++];
-    every_rank_timed = every_rank_timed && b > 0.0;
-    busy_s_[r] = balanced_ ? 0.5 * (busy_s_[r] + b) : b;
-    gather_s_[r] = balanced_ ? 0.5 * (gather_s_[r] + gt) : gt;
-  }
-  balanced_ = every_rank_timed;
 }
 
 template <bool Str, bool AS, bool XS, bool KC, bool GS>
 void PairPass::gather(const CellList& C, std::size_t n, Rates& R) {
-  const auto start = std::chrono::steady_clock::now();
   const std::size_t first = first_cell_, last = last_cell_;
   const detail::PassContext ctx = context(C, n, R);
   const bool simd = detail::have_avx2();
@@ -312,7 +152,6 @@ void PairPass::gather(const CellList& C, std::size_t n, Rates& R) {
         detail::gather_cell_base<Str, AS, XS, KC, GS>(ctx, c, nb);
     }
   }
-  gather_time_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 // The gather with the pair pressure the scene names: the Riemann solver's or the particles'.
@@ -333,14 +172,12 @@ void PairPass::rates(const Particles& P, const PredictedState& Q, const Ghosts& 
     if (terms_.kernel_correction) {
       correct_kernel(Q, G, C, D, R, n);
       gather_pressure<true, AS, XS, true>(C, n, R);
-      exchange_rates(C, n, true, false, R);
       rows_cached_ = false;
       apply_correction(Q, R, n);
       return;
     }
   }
   gather_pressure<Str, AS, XS, false>(C, n, R);
-  pending_ = !terms_.comm.serial() && !terms_.halo;
 }
 
 }  // namespace hvi::sim::sph

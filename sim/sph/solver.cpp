@@ -67,7 +67,7 @@ int thread_count(const SolverOptions& opt, std::size_t particles) {
                          : std::clamp(static_cast<int>(particles / 8000), 1, omp_get_max_threads());
 }
 
-PairTerms pair_terms(const Scene& sc, int threads, const par::Comm& comm) {
+PairTerms pair_terms(const Scene& sc, int threads) {
   PairTerms t;
   t.spacing = sc.resolution.sph_spacing_m;
   t.h = sc.resolution.smoothing_ratio * t.spacing;
@@ -83,11 +83,6 @@ PairTerms pair_terms(const Scene& sc, int threads, const par::Comm& comm) {
   t.kernel_correction = sc.physics.kernel_correction;
   t.failed_own_work = sc.physics.failed_own_work && sc.physics.failure != FailureKind::none;
   t.threads = threads;
-  t.comm = comm;
-  t.predict_all = sc.physics.viscosity_switched();  // its update reads every particle's c
-  // The corrected pass reads its neighbours' moments, 4 cell layers deep: it keeps to
-  // replicated particles.
-  t.halo = !comm.serial() && !t.kernel_correction;
   return t;
 }
 
@@ -110,7 +105,7 @@ class Solver::Impl {
         front_x(init.front_x),
         back_x(init.back_x),
         threads(thread_count(options, P.size())),
-        terms(pair_terms(sc, threads, options.comm)),
+        terms(pair_terms(sc, threads)),
         h(terms.h),
         cfl(sc.time.cfl),
         constitutive(sc, options.failure_response, threads, P),
@@ -123,9 +118,10 @@ class Solver::Impl {
     for (std::size_t i : driven.list) driven.flag[i] = 1;
     rates.reset(P.size());
     predicted.reset(P.size());
-    if (terms.halo) {
+    if (!options.comm.serial()) {
       comm = options.comm;
-      halo.emplace(comm, P.size(), h, mirrors, threads);
+      halo.emplace(comm, P.size(), h, mirrors, threads,
+                   std::uint64_t{terms.kernel_correction ? 4u : 2u});
       // Each rank evaluates its own particles, and all of them become current everywhere.
       halo->assign_all(P);
       evaluate_known(0.0, halo->frame());
@@ -166,20 +162,17 @@ class Solver::Impl {
   std::size_t nsteps = 0;
   double dt_stable = 0.0;
 
-  // Rates at the current positions and the state predicted `half` ahead.
-  // On several ranks each predicts and gathers its share (pair_pass.hpp's steps 1-5).
+  // Rates at the current positions and the state predicted `half` ahead (one rank).
   void evaluate(double half) {
     ghosts.clear();
     mirrors.add_ghosts(P, 2.0 * h, ghosts);
     if (const auto escaped = cells.build(P, ghosts, h))
       detail::fail_particle(P, nsteps + 1, escaped->particle, "position (escaped the domain)",
                             escaped->distance);
-    pairs.split(cells, ghosts, P.size());
-    constitutive.predict(P, rates, driven, half, predicted, pairs.reads());
-    const bool strength = constitutive.has_strength();
-    pairs.run(strength, P, predicted, ghosts, cells, driven, rates);
-    constitutive.stress_rates(predicted, rates, pairs.computed());
-    pairs.exchange(cells, P.size(), strength, rates);
+    pairs.cover_all(cells);
+    constitutive.predict(P, rates, driven, half, predicted);
+    pairs.run(constitutive.has_strength(), P, predicted, ghosts, cells, driven, rates);
+    constitutive.stress_rates(predicted, rates);
     double smax = 0.0;
     for (double v : rates.signal) smax = std::max(smax, v);
     dt_stable = smax > 0 ? cfl * h / smax : std::numeric_limits<double>::infinity();
@@ -193,7 +186,7 @@ class Solver::Impl {
     mirrors.add_ghosts(P, 2.0 * h, ghosts, known);
     cells.build(P, ghosts, h, known, frame);
     const auto [k0, k1] = halo->own_keys();
-    pairs.own(cells, k0, k1, P.size());
+    pairs.cover(cells, k0, k1);
     constitutive.predict(P, rates, driven, half, predicted, &halo->known_flags());
     const bool strength = constitutive.has_strength();
     pairs.run(strength, P, predicted, ghosts, cells, driven, rates);

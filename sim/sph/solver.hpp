@@ -81,8 +81,8 @@ struct SolverOptions {
   // principal direction (Autodyn's directional failure). A scene without
   // strength always has bulk failure. docs/sph-accuracy.md compares them.
   models::FailureResponse failure_response = models::FailureResponse::bulk;
-  // The ranks that share the pair pass (par/comm.hpp); every rank holds every particle and
-  // the results are those of one rank, bit for bit.
+  // The ranks that share the particles (halo.hpp); the results are those of one rank, bit for
+  // bit.
   par::Comm comm;
 };
 
@@ -137,8 +137,7 @@ class Solver {
   // synchronize() (a collective: every rank calls it at the same step) a rank holds current
   // state only for its own particles and their halo, and particles(), energy() and sample()
   // throw std::logic_error; save_state() needs a `whole` one (the rates and the models' state
-  // as well). On one rank (and with the kernel correction, whose ranks replicate the
-  // particles) every particle is always current and this does nothing.
+  // as well). On one rank every particle is always current and this does nothing.
   void synchronize(bool whole = false);
   // Whether the particles are distributed, and the particle records this rank has sent to
   // others in the steps' exchanges so far (0 when they are not).

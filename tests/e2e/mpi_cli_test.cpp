@@ -81,32 +81,29 @@ TEST_F(MpiCli, RunIsBitIdenticalOnOneTwoAndThreeRanks) {
   EXPECT_EQ(s2["threads"], 2);
   const auto s3 = nlohmann::json::parse(slurp(three / "summary.json"));
   EXPECT_EQ(s3["ranks"], 3);
-  // The exchange is measured (par::Traffic). Replicated data: every rank receives the rates of
-  // the particles it did not compute, at least 6 values each an SPH step, so over the ranks at
-  // least (P - 1) x particles x 48 bytes a step, more on 3 ranks than on 2; one rank moves
-  // nothing and reports nothing.
+  // The exchange is measured (par::Traffic): bytes and calls a step, the halo's particle
+  // records; one rank moves nothing and reports nothing. The corrected pass's halo is 4 cells
+  // deep: on 3 ranks this coarse scene's slabs are thinner than that, so a particle goes to
+  // more ranks than on 2.
   EXPECT_FALSE(nlohmann::json::parse(slurp(one / "summary.json")).contains("exchange"));
-  const double particles = s2["particles"].get<double>();
-  ASSERT_GT(particles, 0.0);
   const double per_step2 = s2["exchange"]["bytes_per_step"].get<double>();
-  const double per_step3 = s3["exchange"]["bytes_per_step"].get<double>();
-  EXPECT_GE(per_step2, 1.0 * particles * 48.0);
-  EXPECT_GE(per_step3, 2.0 * particles * 48.0);
-  EXPECT_GT(per_step3, per_step2);
+  EXPECT_GT(per_step2, 0.0);
   EXPECT_NEAR(s2["exchange"]["bytes"].get<double>(), per_step2 * s2["sph_steps"].get<double>(),
               1e-6 * s2["exchange"]["bytes"].get<double>());
   EXPECT_GT(s2["exchange"]["calls_rank0"].get<double>(), s2["sph_steps"].get<double>());
   EXPECT_GE(s2["exchange"]["seconds_rank0"].get<double>(), 0.0);
-  // The corrected pass keeps replicated particles: no halo.
-  EXPECT_FALSE(s2["exchange"].contains("halo_particles_per_step"));
+  const double halo2 = s2["exchange"]["halo_particles_per_step"].get<double>();
+  const double halo3 = s3["exchange"]["halo_particles_per_step"].get<double>();
+  EXPECT_GT(halo2, 0.0);
+  EXPECT_GT(halo3, halo2);
   // Rank 0 alone writes: nothing else appears beside the outputs.
   EXPECT_FALSE(fs::exists(two / "checkpoint.h5"));
 }
 
-// Without the kernel correction the particles are distributed (sim/sph/halo.hpp): each rank
-// owns the particles of a slab of cells and receives a halo two cells deep. 1 rank, 2 ranks of
-// 2 threads and 3 ranks give the same outputs, and 2 ranks send each other a part of the
-// particles a step, not every particle's rates. On 3 ranks this coarse scene has slabs a few
+// The particles are distributed (sim/sph/halo.hpp): each rank owns the particles of a slab of
+// cells and receives a halo 2 cells deep (4 with the kernel correction, the test above). Without
+// the correction: 1 rank, 2 ranks of 2 threads and 3 ranks give the same outputs, and 2 ranks
+// send each other a part of the particles a step. On 3 ranks this coarse scene has slabs a few
 // cells wide, so a rank's halo reaches past its neighbours' slabs.
 TEST_F(MpiCli, DistributedParticlesGiveTheBitsOfOneRank) {
   const std::string plain = sets_ + " --set physics.kernel_correction=false";
@@ -147,10 +144,10 @@ TEST_F(MpiCli, DistributedCheckpointOfOneRankContinuesOnThree) {
   EXPECT_EQ(comparable_across_ranks(whole), comparable_across_ranks(parts));
 }
 
-// Two ranks predict and pack only the slots their cells' gather reads, unless the pass reads
-// every slot (the kernel correction's moments) or the caller reads every particle's predicted
-// state (the viscosity switch's update): both of those on 2 ranks against 1, and the Riemann
-// solver's pass (its slots carry rho c and the Hugoniot slope too).
+// The pair terms beside the default ones, on 2 ranks against 1: the kernel correction (its
+// halo is 4 cells deep), the viscosity switch (its scales are part of a particle's record) and
+// the Riemann solver's pass (its slots carry rho c and the Hugoniot slope), with and without
+// the correction.
 TEST_F(MpiCli, CorrectedAndSwitchedPassesAreBitIdenticalOnTwoRanks) {
   std::string shorter = sets_;  // `simulate` draws no scalograms
   shorter.erase(shorter.find(" --no-scalograms"), 16);
