@@ -8,6 +8,9 @@
 namespace hvi::sim::sph {
 namespace {
 
+// The slabs are re-cut when the costliest rank's share exceeds the mean by this much.
+constexpr double kImbalanceBound = 0.05;
+
 // The per-particle arrays of a record, in its order: the state, then (the step's exchange) the
 // rates the next prediction reads and the models' state, then (a whole record) the other rates.
 struct Record {
@@ -116,6 +119,30 @@ void Halo::split(const std::vector<double>& cost) {
     slab_z_[r] = frame_.bz + static_cast<double>(bounds_[r]) * frame_.cs;
 }
 
+bool Halo::keep_slabs(const std::vector<double>& cost) {
+  const auto ranks = static_cast<std::size_t>(comm_.size());
+  if (slab_z_.size() != ranks) return false;
+  // The last slabs' bounds in this step's columns (the frame's origin moves with the box).
+  const std::size_t nz = cost.size();
+  std::vector<std::size_t> kept(ranks + 1, nz);
+  kept[0] = 0;
+  for (std::size_t r = 1; r < ranks; ++r) {
+    const double c = std::floor((slab_z_[r] - frame_.bz) / frame_.cs + 0.5);
+    const std::size_t at = c <= 0.0 ? 0 : std::min(nz, static_cast<std::size_t>(c));
+    kept[r] = std::clamp(at, kept[r - 1], nz);
+  }
+  double total = 0.0, worst = 0.0;
+  for (std::size_t r = 0; r < ranks; ++r) {
+    double mine = 0.0;
+    for (std::size_t c = kept[r]; c < kept[r + 1]; ++c) mine += cost[c];
+    total += mine, worst = std::max(worst, mine);
+  }
+  if (!(total > 0.0) || worst > (1.0 + kImbalanceBound) * total / static_cast<double>(ranks))
+    return false;
+  bounds_ = std::move(kept);
+  return true;
+}
+
 void Halo::assign_all(const Particles& P) {
   const std::size_t n = P.size();
   known_.resize(n);
@@ -181,7 +208,7 @@ std::optional<CellFrame> Halo::exchange(Particles& P, Rates& R, Constitutive& mo
     }
     timed_ = true;
   }
-  split(cost);
+  if (!every_rank_timed || !keep_slabs(cost)) split(cost);
   // 3. Each owned particle to every rank whose slab or halo holds it or an image of it.
   for (auto& s : send_) s.clear();
   const Record rec(P, R, Content::step);

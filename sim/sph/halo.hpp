@@ -12,7 +12,8 @@
 // - The cells are those of a cell list over all the ranks' particles and ghosts (CellFrame,
 //   cell_list.hpp): the box is reduced over the ranks (a minimum: exact). Rank r owns the
 //   particles whose cell has z index in [lo_r, hi_r): the occupied z columns split by their
-//   cost (particles times each rank's measured time per particle; par::split_by_shares).
+//   cost (particles times each rank's measured time per particle; par::split_by_shares),
+//   re-cut when the costliest slab passes the mean by more than 5 %.
 // - Rank r knows, besides its own, every particle that lies, or has a mirror image (the ghosts
 //   of mirrors.hpp) that lies, in columns [lo_r - d, hi_r + d): d = 2, the 2h support in cells
 //   of h, or 4 with the kernel correction (its moments read the neighbours of neighbours).
@@ -83,6 +84,9 @@ class Halo {
   // The z columns of particle i and of its mirror images (identity first); returns the count.
   int columns(const Particles& P, std::size_t i, std::uint64_t* out) const;
   void split(const std::vector<double>& cost);
+  // Keeps the last slabs (in this step's frame) unless the costliest rank's share of `cost`
+  // passes the mean by more than kImbalanceBound; returns whether it kept them.
+  bool keep_slabs(const std::vector<double>& cost);
 
   par::Comm comm_;
   double reach_ = 0.0;  // 2h: the ghosts' reach
