@@ -133,47 +133,16 @@ double Comm::sum(double value) const {
 #endif
 }
 
+void Comm::reduce_in_place(std::span<double> values, Reduction op) const {
+  if (size_ == 1) return;
 #ifdef HVI_WITH_MPI
-namespace {
-void reduce_in_place(std::span<double> values, MPI_Op op) {
-  MPI_Allreduce(MPI_IN_PLACE, values.data(), as_count(values.size()), MPI_DOUBLE, op,
+  const auto t0 = std::chrono::steady_clock::now();
+  const MPI_Op mpi_op = op == Reduction::min ? MPI_MIN : op == Reduction::max ? MPI_MAX : MPI_SUM;
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), as_count(values.size()), MPI_DOUBLE, mpi_op,
                 MPI_COMM_WORLD);
-}
-}  // namespace
-#endif
-
-void Comm::min_in_place(std::span<double> values) const {
-  if (size_ == 1) return;
-#ifdef HVI_WITH_MPI
-  const auto t0 = std::chrono::steady_clock::now();
-  reduce_in_place(values, MPI_MIN);
   count(values.size(), values.size(), seconds_since(t0));
 #else
-  (void)values;
-  no_mpi();
-#endif
-}
-
-void Comm::max_in_place(std::span<double> values) const {
-  if (size_ == 1) return;
-#ifdef HVI_WITH_MPI
-  const auto t0 = std::chrono::steady_clock::now();
-  reduce_in_place(values, MPI_MAX);
-  count(values.size(), values.size(), seconds_since(t0));
-#else
-  (void)values;
-  no_mpi();
-#endif
-}
-
-void Comm::sum_in_place(std::span<double> values) const {
-  if (size_ == 1) return;
-#ifdef HVI_WITH_MPI
-  const auto t0 = std::chrono::steady_clock::now();
-  reduce_in_place(values, MPI_SUM);
-  count(values.size(), values.size(), seconds_since(t0));
-#else
-  (void)values;
+  (void)values, (void)op;
   no_mpi();
 #endif
 }

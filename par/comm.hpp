@@ -53,9 +53,9 @@ class Comm {
   // Element-wise reductions in place over every rank's `values` (the same size everywhere).
   // Minimum and maximum are exact, and so is a sum of integers below 2^53: their results do not
   // depend on the order of the ranks.
-  void min_in_place(std::span<double> values) const;
-  void max_in_place(std::span<double> values) const;
-  void sum_in_place(std::span<double> values) const;
+  void min_in_place(std::span<double> values) const { reduce_in_place(values, Reduction::min); }
+  void max_in_place(std::span<double> values) const { reduce_in_place(values, Reduction::max); }
+  void sum_in_place(std::span<double> values) const { reduce_in_place(values, Reduction::sum); }
   // Personalised exchange: `send` holds the values for each rank back to back, send_counts[r]
   // of them for rank r (send_counts[rank()] must be 0). On return `received` holds what each
   // rank sent to this one, in rank order, received_counts[r] values from rank r. The caller
@@ -74,6 +74,8 @@ class Comm {
 
  private:
   friend class Session;
+  enum class Reduction { min, max, sum };
+  void reduce_in_place(std::span<double> values, Reduction op) const;
   void count(std::size_t sent_values, std::size_t received_values, double seconds) const;
   int rank_ = 0, size_ = 1;
   bool mpi_ = false;

@@ -80,6 +80,20 @@ TEST(ParComm, OneRankCopiesAndReducesToItself) {
   EXPECT_EQ(one.sum(2.5), 2.5);
   const std::vector<std::size_t> wrong{2};
   EXPECT_THROW(one.allgatherv(mine, wrong, all), std::invalid_argument);
+  // The halo's collectives (sim/sph/halo.hpp) on one rank: reductions leave the values, the
+  // personalised exchange receives nothing, a broadcast returns the text.
+  std::vector<double> v{3.0, -1.0};
+  one.min_in_place(v), one.max_in_place(v), one.sum_in_place(v);
+  EXPECT_EQ(v, (std::vector<double>{3.0, -1.0}));
+  std::vector<double> received{9.0};
+  std::vector<std::size_t> received_counts;
+  const std::vector<std::size_t> none{0};
+  one.alltoallv({}, none, received, received_counts);
+  EXPECT_TRUE(received.empty());
+  EXPECT_EQ(received_counts, (std::vector<std::size_t>{0}));
+  const std::vector<std::size_t> to_itself{1};
+  EXPECT_THROW(one.alltoallv(mine, to_itself, received, received_counts), std::invalid_argument);
+  EXPECT_EQ(one.broadcast("step 7, particle 3", 0), "step 7, particle 3");
 }
 
 }  // namespace

@@ -49,6 +49,23 @@ class MpiCli : public Cli {
     return {};
 #endif
   }
+  // A `run` stopped by SIGINT on one rank and continued on `ranks` ends with the uninterrupted
+  // run's gauges, arrivals and summary.
+  void expect_restart_on(int ranks, const std::string& sets) {
+    const fs::path whole = dir_ / "whole", parts = dir_ / "parts";
+    ASSERT_EQ(run("run " + scene_ + sets + " --out " + whole.string()).code, 0);
+    std::vector<std::string> args{HVI_EXE, "run", scene_};
+    std::istringstream words(sets);
+    for (std::string w; words >> w;) args.push_back(w);
+    args.insert(args.end(), {"--out", parts.string()});
+    ASSERT_EQ(interrupt_when(args, parts / "snapshots" / "particles_00001.h5"), 130);
+    const Result r = mpirun(ranks, "run " + scene_ + sets + " --out " + parts.string() +
+                                       " --restart " + (parts / "checkpoint.h5").string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(slurp(whole / "gauges.h5"), slurp(parts / "gauges.h5"));
+    EXPECT_EQ(slurp(whole / "arrivals.csv"), slurp(parts / "arrivals.csv"));
+    EXPECT_EQ(comparable_across_ranks(whole), comparable_across_ranks(parts));
+  }
   const std::string scene_ = data("scenes/default.toml");
   const std::string sets_ =
       " --set resolution.sph_spacing_m=0.8e-3 --set resolution.fe_size_m=2e-3"
@@ -128,20 +145,7 @@ TEST_F(MpiCli, DistributedParticlesGiveTheBitsOfOneRank) {
 // A checkpoint of distributed particles is the whole state: a run stopped on one rank
 // continues on three and ends with the uninterrupted run's outputs.
 TEST_F(MpiCli, DistributedCheckpointOfOneRankContinuesOnThree) {
-  const std::string plain = sets_ + " --set physics.kernel_correction=false";
-  const fs::path whole = dir_ / "whole", parts = dir_ / "parts";
-  ASSERT_EQ(run("run " + scene_ + plain + " --out " + whole.string()).code, 0);
-  std::vector<std::string> args{HVI_EXE, "run", scene_};
-  std::istringstream words(plain);
-  for (std::string w; words >> w;) args.push_back(w);
-  args.insert(args.end(), {"--out", parts.string()});
-  ASSERT_EQ(interrupt_when(args, parts / "snapshots" / "particles_00001.h5"), 130);
-  const Result r = mpirun(3, "run " + scene_ + plain + " --out " + parts.string() + " --restart " +
-                                 (parts / "checkpoint.h5").string());
-  ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(slurp(whole / "gauges.h5"), slurp(parts / "gauges.h5"));
-  EXPECT_EQ(slurp(whole / "arrivals.csv"), slurp(parts / "arrivals.csv"));
-  EXPECT_EQ(comparable_across_ranks(whole), comparable_across_ranks(parts));
+  expect_restart_on(3, sets_ + " --set physics.kernel_correction=false");
 }
 
 // The pair terms beside the default ones, on 2 ranks against 1: the kernel correction (its
@@ -172,19 +176,7 @@ TEST_F(MpiCli, CorrectedAndSwitchedPassesAreBitIdenticalOnTwoRanks) {
 }
 
 TEST_F(MpiCli, CheckpointOfOneRankContinuesOnTwo) {
-  const fs::path whole = dir_ / "whole", parts = dir_ / "parts";
-  ASSERT_EQ(run("run " + scene_ + sets_ + " --out " + whole.string()).code, 0);
-  std::vector<std::string> args{HVI_EXE, "run", scene_};
-  std::istringstream words(sets_);
-  for (std::string w; words >> w;) args.push_back(w);
-  args.insert(args.end(), {"--out", parts.string()});
-  ASSERT_EQ(interrupt_when(args, parts / "snapshots" / "particles_00001.h5"), 130);
-  const Result r = mpirun(2, "run " + scene_ + sets_ + " --out " + parts.string() + " --restart " +
-                                 (parts / "checkpoint.h5").string());
-  ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(slurp(whole / "gauges.h5"), slurp(parts / "gauges.h5"));
-  EXPECT_EQ(slurp(whole / "arrivals.csv"), slurp(parts / "arrivals.csv"));
-  EXPECT_EQ(comparable_across_ranks(whole), comparable_across_ranks(parts));
+  expect_restart_on(2, sets_);
 }
 
 // study.csv less its cpu_s and wall_s columns (the 7th and 8th here), row by row.
