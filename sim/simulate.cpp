@@ -128,7 +128,7 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   }
   // Every rank keeps the series' clock (the particles are gathered for a snapshot on all of
   // them, halo.hpp); rank 0 writes.
-  const bool snapshot_due_ever = !options.out_dir.empty() && scene.time.snapshot_interval_s > 0.0;
+  const bool snapshot_series = !options.out_dir.empty() && scene.time.snapshot_interval_s > 0.0;
   double next_snapshot = 0.0;
   auto write_snapshots = [&](double time_s) {
     model.synchronize();
@@ -256,7 +256,7 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
       out.time_s.push_back(static_cast<double>(taken) * gauge_dt);
       ++taken;
     }
-    if (snapshot_due_ever) write_snapshots(t);
+    if (snapshot_series) write_snapshots(t);
   }
 
   const auto loop0 = std::chrono::steady_clock::now();
@@ -323,7 +323,7 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
       max_drift = std::max(max_drift, drift());
     }
     t = t_new;
-    if (snapshot_due_ever && t >= next_snapshot - 1e-15) write_snapshots(t);
+    if (snapshot_series && t >= next_snapshot - 1e-15) write_snapshots(t);
     progress.update(t / end,
                     fmt::format("step {}  t {:.3g} us  dt {:.3g} ns", steps, t * 1e6, dt * 1e9));
   }

@@ -88,9 +88,8 @@ std::optional<CellList::Escaped> CellList::build(const Particles& P, const Ghost
   return std::nullopt;
 }
 
-void CellList::build(const Particles& P, const Ghosts& G, double h,
-                     const std::vector<std::uint32_t>& subset, const CellFrame& frame) {
-  (void)h;
+void CellList::build(const Particles& P, const Ghosts& G, const std::vector<std::uint32_t>& subset,
+                     const CellFrame& frame) {
   const std::size_t m = subset.size(), n = P.size();
   // Slot s: the subset's particles, then the ghosts; its id as a whole build numbers it.
   auto id = [&](std::size_t s) { return s < m ? std::size_t{subset[s]} : n + (s - m); };

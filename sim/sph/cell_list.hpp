@@ -81,7 +81,7 @@ class CellList {
   // The same for the particles of `subset` alone (ascending) and the ghosts, over `box`, which
   // holds every slot of every rank: the cells are those of a build over all the ranks' slots, and
   // a cell's slots are in the same order.
-  void build(const Particles& particles, const Ghosts& ghosts, double h,
+  void build(const Particles& particles, const Ghosts& ghosts,
              const std::vector<std::uint32_t>& subset, const CellFrame& frame);
 
   CellGrid grid() const;

@@ -16,6 +16,11 @@ double sum_of_state(const Particles& P, std::size_t i) {
          P.s[1][i] + P.s[2][i] + P.s[3][i] + P.s[4][i] + P.s[5][i];
 }
 
+// The quick test of check_state.
+bool unusable(const Particles& P, std::size_t i) {
+  return !std::isfinite(sum_of_state(P, i)) || !(P.rho[i] > 0.0) || !std::isfinite(P.rho[i]);
+}
+
 }  // namespace
 
 std::string format_number(double v) {
@@ -24,26 +29,35 @@ std::string format_number(double v) {
   return buf;
 }
 
-void fail_particle(const Particles& P, std::size_t step, std::size_t i, const char* what,
-                   double v) {
+std::string particle_message(const Particles& P, std::size_t step, std::size_t i, const char* what,
+                             double v) {
   std::ostringstream os;
   os << "step " << step << ", particle " << i << " ("
      << (P.material[i] == 0 ? "projectile" : "target") << ", x=" << format_number(P.x[i])
      << " y=" << format_number(P.y[i]) << " z=" << format_number(P.z[i]) << " m), " << what << ": "
      << format_number(v);
-  throw NumericalError(os.str());
+  return os.str();
+}
+
+void fail_particle(const Particles& P, std::size_t step, std::size_t i, const char* what,
+                   double v) {
+  throw NumericalError(particle_message(P, step, i, what, v));
+}
+
+std::string unusable_message(const Particles& P, std::size_t step, std::size_t i) {
+  if (const auto q = bad_quantity(P, i)) return particle_message(P, step, i, q->name, q->value);
+  // Every quantity finite but their sum overflowed: name the sum.
+  return particle_message(P, step, i, "sum of position, velocity, energy, pressure and stress",
+                          sum_of_state(P, i));
 }
 
 void check_state(const Particles& P, std::size_t step, int threads) {
   const std::size_t n = P.size();
   std::size_t bad = n;
 #pragma omp parallel for num_threads(threads) schedule(static) reduction(min : bad)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(sum_of_state(P, i)) || !(P.rho[i] > 0.0) || !std::isfinite(P.rho[i]))
-      bad = std::min(bad, i);
-  }
-  if (bad == n) return;
-  fail_unusable(P, step, bad);
+  for (std::size_t i = 0; i < n; ++i)
+    if (unusable(P, i)) bad = std::min(bad, i);
+  if (bad != n) throw NumericalError(unusable_message(P, step, bad));
 }
 
 std::optional<std::size_t> first_unusable(const Particles& P,
@@ -51,21 +65,10 @@ std::optional<std::size_t> first_unusable(const Particles& P,
   const std::size_t m = list.size();
   std::size_t bad = m;
 #pragma omp parallel for num_threads(threads) schedule(static) reduction(min : bad)
-  for (std::size_t k = 0; k < m; ++k) {
-    const std::size_t i = list[k];
-    if (!std::isfinite(sum_of_state(P, i)) || !(P.rho[i] > 0.0) || !std::isfinite(P.rho[i]))
-      bad = std::min(bad, k);
-  }
+  for (std::size_t k = 0; k < m; ++k)
+    if (unusable(P, list[k])) bad = std::min(bad, k);
   if (bad == m) return std::nullopt;
   return list[bad];
-}
-
-void fail_unusable(const Particles& P, std::size_t step, std::size_t bad) {
-  // Every quantity finite but their sum overflowed: name the sum.
-  const auto q = bad_quantity(P, bad);
-  if (q) fail_particle(P, step, bad, q->name, q->value);
-  fail_particle(P, step, bad, "sum of position, velocity, energy, pressure and stress",
-                sum_of_state(P, bad));
 }
 
 }  // namespace hvi::sim::sph::detail

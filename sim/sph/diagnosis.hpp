@@ -43,18 +43,20 @@ inline std::optional<BadQuantity> bad_quantity(const Particles& P, std::size_t i
   return std::nullopt;
 }
 
-// Throws NumericalError "step <step>, particle i (projectile|target, x= y= z= m), what: v".
+// "step <step>, particle i (projectile|target, x= y= z= m), what: v"; fail_particle throws it
+// as a NumericalError.
+std::string particle_message(const Particles& P, std::size_t step, std::size_t i, const char* what,
+                             double v);
 [[noreturn]] void fail_particle(const Particles& P, std::size_t step, std::size_t i,
                                 const char* what, double v);
 
 // Throws for the lowest-numbered particle whose state is unusable (bad_quantity), at `step`.
 void check_state(const Particles& P, std::size_t step, int threads);
-
-// The same test over the particles of `list` (ascending) alone: the first that fails, if any.
+// The same test over the particles of `list` (ascending) alone: the first that fails, if any;
+// unusable_message is check_state's message for it.
 std::optional<std::size_t> first_unusable(const Particles& P,
                                           const std::vector<std::uint32_t>& list, int threads);
-// Throws check_state's NumericalError for particle i.
-[[noreturn]] void fail_unusable(const Particles& P, std::size_t step, std::size_t i);
+std::string unusable_message(const Particles& P, std::size_t step, std::size_t i);
 
 // "%.6g" of v, as the messages print numbers.
 std::string format_number(double v);

@@ -235,8 +235,7 @@ std::optional<CellFrame> Halo::exchange(Particles& P, Rates& R, Constitutive& mo
     out_counts_[r] = send_[r].size();
   }
   comm_.alltoallv(out_, out_counts_, in_, in_counts_);
-  sent_last_ = out_.size() / rec.width, received_last_ = in_.size() / rec.width;
-  sent_total_ += sent_last_;
+  sent_total_ += out_.size() / rec.width;
   for (std::size_t q = 0; q + rec.width <= in_.size(); q += rec.width)
     keep[rec.unpack(in_.data() + q, models)] = 1;
   // 4. What this rank knows and owns now.

@@ -74,9 +74,6 @@ class Halo {
   // The cell keys of this rank's slab in the last exchange's frame: [first, second).
   std::pair<std::uint64_t, std::uint64_t> own_keys() const;
   const CellFrame& frame() const { return frame_; }
-  // Particles this rank sent and received in the last exchange (summed over its partners).
-  std::size_t sent_last() const { return sent_last_; }
-  std::size_t received_last() const { return received_last_; }
   // Particles this rank has sent in all exchanges so far.
   std::size_t sent_total() const { return sent_total_; }
 
@@ -104,12 +101,12 @@ class Halo {
   std::vector<std::vector<double>> send_;
   std::vector<double> out_, in_;
   std::vector<std::size_t> out_counts_, in_counts_;
-  std::size_t sent_last_ = 0, received_last_ = 0, sent_total_ = 0;
+  std::size_t sent_total_ = 0;
 };
 
-// The lowest-numbered failing particle over the ranks (`global_first`, agreed by a reduction)
-// and the message of the rank that owns it (`mine`: this rank's, if it owns that particle), on
-// every rank.
+// The message of a failure the ranks agreed on (the lowest-numbered failing particle, found by
+// a reduction), from the one rank that owns that particle (mine_is_first; `mine` is its
+// message there and ignored elsewhere), on every rank.
 std::string agreed_message(const par::Comm& comm, bool mine_is_first, const std::string& mine);
 
 }  // namespace hvi::sim::sph

@@ -4,7 +4,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <limits>
 
 #include "sim/models/kernel.hpp"
 #include "sim/sph/pair_kernel.hpp"
@@ -53,10 +52,9 @@ void PairPass::pack(const Particles& P, const PredictedState& Q, const Ghosts& G
   for (int c = 0; c < (Str ? 6 : 1); ++c) a_[c].resize(ns), r_[c].resize(ns);
   const bool riemann = terms_.riemann;
   if (riemann) slope_.resize(ns), impedance_.resize(ns);
-  const std::size_t first = first_slot_, last = last_slot_;
   const bool own_work = terms_.failed_own_work;
 #pragma omp parallel for num_threads(terms_.threads) schedule(static)
-  for (std::size_t k = first; k < last; ++k) {
+  for (std::size_t k = 0; k < ns; ++k) {
     const std::size_t s = order[k];
     const std::size_t i = s < n ? s : G.source[s - n];
     double fy = 1.0, fz = 1.0;
@@ -124,7 +122,6 @@ detail::PassContext PairPass::context(const CellList& C, std::size_t n, Rates& R
 
 void PairPass::cover_all(const CellList& C) {
   first_cell_ = 0, last_cell_ = C.occupied_cells();
-  first_slot_ = 0, last_slot_ = C.slots();
 }
 
 void PairPass::cover(const CellList& C, std::uint64_t key0, std::uint64_t key1) {
@@ -133,7 +130,6 @@ void PairPass::cover(const CellList& C, std::uint64_t key0, std::uint64_t key1) 
                                          g.cell_key);
   last_cell_ = static_cast<std::size_t>(std::lower_bound(g.cell_key, g.cell_key + g.ncells, key1) -
                                         g.cell_key);
-  first_slot_ = 0, last_slot_ = C.slots();
 }
 
 template <bool Str, bool AS, bool XS, bool KC, bool GS>

@@ -95,7 +95,6 @@ class PairPass {
   bool rows_cached_ = false;
   std::vector<detail::Scratch> scratch_;        // per thread, neighbour lists
   std::size_t first_cell_ = 0, last_cell_ = 0;  // the covered cells
-  std::size_t first_slot_ = 0, last_slot_ = 0;  // the packed slots
 };
 
 }  // namespace hvi::sim::sph

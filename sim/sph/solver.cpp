@@ -36,6 +36,8 @@
 namespace hvi::sim::sph {
 namespace {
 
+constexpr const char* kEscaped = "position (escaped the domain)";
+
 // The scene checks the SPH needs before it builds anything (a Scene built in code skips the
 // deck's loader).
 void check_scene(const Scene& sc, const SolverOptions& opt) {
@@ -129,7 +131,7 @@ class Solver::Impl {
       synchronize(true);
       double smax = 0.0;
       for (double v : rates.signal) smax = std::max(smax, v);
-      dt_stable = smax > 0 ? cfl * h / smax : std::numeric_limits<double>::infinity();
+      set_stable_dt(smax);
     } else {
       evaluate(0.0);
     }
@@ -167,15 +169,28 @@ class Solver::Impl {
     ghosts.clear();
     mirrors.add_ghosts(P, 2.0 * h, ghosts);
     if (const auto escaped = cells.build(P, ghosts, h))
-      detail::fail_particle(P, nsteps + 1, escaped->particle, "position (escaped the domain)",
-                            escaped->distance);
+      detail::fail_particle(P, nsteps + 1, escaped->particle, kEscaped, escaped->distance);
     pairs.cover_all(cells);
     constitutive.predict(P, rates, driven, half, predicted);
     pairs.run(constitutive.has_strength(), P, predicted, ghosts, cells, driven, rates);
     constitutive.stress_rates(predicted, rates);
     double smax = 0.0;
     for (double v : rates.signal) smax = std::max(smax, v);
-    dt_stable = smax > 0 ? cfl * h / smax : std::numeric_limits<double>::infinity();
+    set_stable_dt(smax);
+  }
+
+  // Eq. 14 from the largest signal speed of the last rate evaluation.
+  void set_stable_dt(double max_signal) {
+    dt_stable = max_signal > 0 ? cfl * h / max_signal : std::numeric_limits<double>::infinity();
+  }
+
+  // The work of the imposed (driven) kinematics over a step dt, from the rates just evaluated.
+  void add_boundary_work(double dt) {
+    if (!driven.active) return;
+    double w = 0.0;
+    for (std::size_t i : driven.list)
+      w -= dt * P.mass[i] * (rates.ax[i] * P.vx[i] + rates.ay[i] * P.vy[i] + rates.az[i] * P.vz[i]);
+    boundary_work += w;
   }
 
   // Rates at the current positions of this rank's own particles, from the particles it knows
@@ -184,7 +199,7 @@ class Solver::Impl {
     const auto& known = halo->known();
     ghosts.clear();
     mirrors.add_ghosts(P, 2.0 * h, ghosts, known);
-    cells.build(P, ghosts, h, known, frame);
+    cells.build(P, ghosts, known, frame);
     const auto [k0, k1] = halo->own_keys();
     pairs.cover(cells, k0, k1);
     constitutive.predict(P, rates, driven, half, predicted, &halo->known_flags());
@@ -201,26 +216,20 @@ class Solver::Impl {
     const auto t0 = std::chrono::steady_clock::now();
     const double comm0 = comm.traffic().seconds;
     const double half = 0.5 * dt;
-    const std::vector<std::uint32_t>* own = &halo->owned();
-    half_kick(half, constitutive.has_strength(), own);
-    drift(dt, own);
+    // The owned list before the exchange is the last step's; the exchange refills it.
+    const std::vector<std::uint32_t>& own = halo->owned();
+    half_kick(half, constitutive.has_strength(), &own);
+    drift(dt, &own);
     const auto frame = halo->exchange(P, rates, constitutive, busy_s);
     if (!frame) fail_escaped();
     evaluate_known(half, *frame);
-    own = &halo->owned();
-    constitutive.finish(P, rates, driven, half, *own);
-    update_viscosity_scale(dt, own);
-    if (driven.active) {
-      share_driven_rates();
-      double w = 0.0;
-      for (std::size_t i : driven.list)
-        w -= dt * P.mass[i] *
-             (rates.ax[i] * P.vx[i] + rates.ay[i] * P.vy[i] + rates.az[i] * P.vz[i]);
-      boundary_work += w;
-    }
+    constitutive.finish(P, rates, driven, half, own);
+    update_viscosity_scale(dt, &own);
+    if (driven.active) share_driven_rates();
+    add_boundary_work(dt);
     double smax = 0.0;
-    for (const std::uint32_t i : *own) smax = std::max(smax, rates.signal[i]);
-    const auto bad = detail::first_unusable(P, *own, threads);
+    for (const std::uint32_t i : own) smax = std::max(smax, rates.signal[i]);
+    const auto bad = detail::first_unusable(P, own, threads);
     busy_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
              (comm.traffic().seconds - comm0);
     constexpr double none = -std::numeric_limits<double>::infinity();
@@ -229,29 +238,23 @@ class Solver::Impl {
     comm.max_in_place(agreed);
     if (agreed[1] > none) {
       const auto first = static_cast<std::size_t>(-agreed[1]);
-      std::string mine;
-      if (bad && *bad == first) {
-        try {
-          detail::fail_unusable(P, nsteps + 1, first);
-        } catch (const NumericalError& e) {
-          mine = e.what();
-        }
-      }
-      throw NumericalError(agreed_message(comm, bad && *bad == first, mine));
+      const bool mine_is_first = bad && *bad == first;
+      const std::string mine = mine_is_first ? detail::unusable_message(P, nsteps + 1, first) : "";
+      throw NumericalError(agreed_message(comm, mine_is_first, mine));
     }
     if (agreed[2] > 0.0) add_floor_of_all_ranks();
-    dt_stable = agreed[0] > 0 ? cfl * h / agreed[0] : std::numeric_limits<double>::infinity();
+    set_stable_dt(agreed[0]);
     fresh = fresh_all = false;
   }
 
   // The driven particles' accelerations from their owners to every rank: the tie reads them
   // all (driven_forces) and the boundary work sums over them.
   void share_driven_rates() {
-    std::vector<double> mine;
+    shared_mine.clear();
     for (const std::uint32_t i : halo->owned())
       if (driven.flag[i])
-        mine.insert(mine.end(), {double(i), rates.ax[i], rates.ay[i], rates.az[i]});
-    halo->share(mine, shared);
+        shared_mine.insert(shared_mine.end(), {double(i), rates.ax[i], rates.ay[i], rates.az[i]});
+    halo->share(shared_mine, shared);
     for (std::size_t q = 0; q + 4 <= shared.size(); q += 4) {
       const auto i = static_cast<std::size_t>(shared[q]);
       rates.ax[i] = shared[q + 1], rates.ay[i] = shared[q + 2], rates.az[i] = shared[q + 3];
@@ -261,11 +264,11 @@ class Solver::Impl {
   // The floor's energy of this step over every rank, summed in particle order as one rank
   // sums it (constitutive.hpp): the particles it raised are few.
   void add_floor_of_all_ranks() {
-    std::vector<double> mine;
+    shared_mine.clear();
     for (const std::uint32_t i : halo->owned())
       if (constitutive.floor_added(i) != 0.0)
-        mine.insert(mine.end(), {double(i), constitutive.floor_added(i)});
-    halo->share(mine, shared);
+        shared_mine.insert(shared_mine.end(), {double(i), constitutive.floor_added(i)});
+    halo->share(shared_mine, shared);
     std::vector<std::pair<double, double>> all;
     for (std::size_t q = 0; q + 2 <= shared.size(); q += 2)
       all.emplace_back(shared[q], shared[q + 1]);
@@ -289,14 +292,8 @@ class Solver::Impl {
     double first = worst == far ? static_cast<double>(at) : std::numeric_limits<double>::infinity();
     comm.min_in_place({&first, 1});
     const bool mine_is_first = worst == far && static_cast<double>(at) == first;
-    std::string mine;
-    if (mine_is_first) {
-      try {
-        detail::fail_particle(P, nsteps + 1, at, "position (escaped the domain)", worst);
-      } catch (const NumericalError& e) {
-        mine = e.what();
-      }
-    }
+    const std::string mine =
+        mine_is_first ? detail::particle_message(P, nsteps + 1, at, kEscaped, worst) : "";
     throw NumericalError(agreed_message(comm, mine_is_first, mine));
   }
 
@@ -406,24 +403,16 @@ void Solver::advance(double dt) {
                          detail::format_number(dt) + " is not positive");
   if (s.halo) {
     s.advance_distributed(dt);
-    s.t += dt;
-    ++s.nsteps;
-    return;
+  } else {
+    const double half = 0.5 * dt;
+    s.half_kick(half, s.constitutive.has_strength(), nullptr);
+    s.drift(dt, nullptr);
+    s.evaluate(half);
+    s.constitutive.finish(s.P, s.rates, s.driven, half);
+    s.update_viscosity_scale(dt, nullptr);
+    s.add_boundary_work(dt);
+    detail::check_state(s.P, s.nsteps + 1, s.threads);
   }
-  const double half = 0.5 * dt;
-  s.half_kick(half, s.constitutive.has_strength(), nullptr);
-  s.drift(dt, nullptr);
-  s.evaluate(half);
-  s.constitutive.finish(s.P, s.rates, s.driven, half);
-  s.update_viscosity_scale(dt, nullptr);
-  if (s.driven.active) {
-    double w = 0.0;
-    for (std::size_t i : s.driven.list)
-      w -= dt * s.P.mass[i] *
-           (s.rates.ax[i] * s.P.vx[i] + s.rates.ay[i] * s.P.vy[i] + s.rates.az[i] * s.P.vz[i]);
-    s.boundary_work += w;
-  }
-  detail::check_state(s.P, s.nsteps + 1, s.threads);
   s.t += dt;
   ++s.nsteps;
 }
@@ -467,8 +456,8 @@ std::size_t Solver::halo_records_sent() const {
 
 void Solver::save_state(io::Archive& a) const {
   Impl& s = *impl_;
-  s.require_fresh("save_state",
-                  true);  // for_each_array hands out the arrays mutable; save only reads them
+  s.require_fresh("save_state", true);
+  // for_each_array hands out the arrays mutable; save only reads them.
   for_each_array(s.P, s.rates,
                  [&](const char* name, const std::vector<double>& v) { a.put(sph_name(name), v); });
   a.put_integers("sph/material", s.P.material);
