@@ -1,14 +1,13 @@
 #pragma once
 // The processes of one run and the few collective operations the solvers need.
 //
-// Why replicated data: every rank holds the whole model and advances it the same way; the
-// costly passes (the SPH pair gather, the FE element forces) are split between the ranks,
-// each computes its share, and the shares are exchanged whole. A value is therefore computed
-// by exactly one rank, with exactly the operations, operands and order of a one-rank run, and
-// copied to the others: results are bit for bit those of one rank on any rank count, and every
-// rank can sample gauges, write checkpoints or measure the hole without a gather (rank 0
-// writes). The price is memory (the whole model per rank) and exchange volume (docs/mpi.md
-// models it).
+// Why so few: the solvers own their decompositions (the SPH's slabs and halo, sim/sph/halo.hpp;
+// the FE's slabs of element columns, sim/fe/solver_share.cpp) and need only these operations
+// to exchange halos, agree on the time step and on failures, and share small per-item lists.
+// Every value is computed by exactly one rank, with the operations, operands and order of a
+// one-rank run, and copied to the others: results are bit for bit those of one rank on any
+// rank count (docs/mpi.md). Rank 0 writes. Every rank still holds the whole model's arrays
+// (memory does not shrink with the ranks).
 //
 // Contract: Comm is cheap to copy; a default Comm is one rank and needs no MPI. Comm::world()
 // is the MPI world when a Session started MPI, else one rank. Every collective must be called

@@ -44,8 +44,7 @@ double bottom_x(const RunModel& m) {
 }
 
 // Strain tensor at the mirror image, mapped back to the gauge's side.
-std::array<double, 3> sph_strain(const sph::Solver& sph, double x, const SensorSlot& q) {
-  const auto s = sph.sample(x, q.at.y, q.at.z);
+std::array<double, 3> sph_strain(const sph::PointSample& s, const SensorSlot& q) {
   if (!s.valid) return {0.0, 0.0, 0.0};
   const auto& g = s.displacement_gradient;  // du_a/dx_b at [3a + b]
   double eyz = 0.5 * (g[5] + g[7]);
@@ -84,15 +83,7 @@ std::optional<std::size_t> particle_at(const sph::Solver& sph, double x, double 
   return best;
 }
 
-void sample_sph_probe(const sph::Solver& sph, const ProbeSlot& p, double* out) {
-  double x = p.spec.x_m, y = p.at.y, z = p.at.z;
-  if (p.spec.follow == ProbeFrame::material) {
-    const auto& P = sph.particles();
-    x = P.x[p.particle];
-    y = P.y[p.particle];
-    z = P.z[p.particle];
-  }
-  const auto s = sph.sample(x, y, z);
+void sample_sph_probe(const sph::PointSample& s, const ProbeSlot& p, double* out) {
   if (!s.valid) {
     // The material left the point (a hole, a spall gap): vacuum.
     std::fill(out, out + kProbeWidth, 0.0);
@@ -121,7 +112,7 @@ const char* source_name(Source s) {
   return "none";
 }
 
-GaugeSampler::GaugeSampler(const Scene& s, const RunModel& m) : scene_(s) {
+GaugeSampler::GaugeSampler(const Scene& s, RunModel& m) : scene_(s) {
   const double h = m.sph ? m.sph->smoothing_length() : 0.0;
   // Tied runs: the band within 2h of the SPH region's edge is driven by the
   // FE (its kinematics belong to the FE and its kernels are cut at the
@@ -142,7 +133,7 @@ GaugeSampler::GaugeSampler(const Scene& s, const RunModel& m) : scene_(s) {
       slot.source = Source::sph;
     } else if (m.fe) {
       slot.fe_cells = m.fe->find_probe(p.x_m, slot.at.y, slot.at.z);
-      if (slot.fe_cells.covered()) slot.source = Source::fe;
+      if (slot.fe_cells.covered()) slot.source = Source::fe, m.fe->watch(slot.fe_cells);
     }
     probes_.push_back(slot);
   }
@@ -161,17 +152,32 @@ GaugeSampler::GaugeSampler(const Scene& s, const RunModel& m) : scene_(s) {
         slot.top = std::move(top.handle);
         slot.bottom = std::move(bottom.handle);
         slot.source = Source::fe;
+        m.fe->watch(slot.top), m.fe->watch(slot.bottom);
       }
     }
     sensors_.push_back(slot);
   }
+  for (const auto& p : probes_) {
+    if (p.source != Source::sph) continue;
+    sph::SamplePoint q{p.spec.x_m, p.at.y, p.at.z, {}};
+    if (p.spec.follow == ProbeFrame::material) q.follow = p.particle;
+    sph_points_.push_back(q);
+  }
+  for (const auto& q : sensors_)
+    if (q.source == Source::sph) {
+      sph_points_.push_back({top_x(m), q.at.y, q.at.z, {}});
+      sph_points_.push_back({bottom_x(m), q.at.y, q.at.z, {}});
+    }
 }
 
 void GaugeSampler::sample(const RunModel& m, double* out) const {
+  const std::vector<sph::PointSample> sph_samples =
+      sph_points_.empty() ? std::vector<sph::PointSample>{} : m.sph->sample(sph_points_);
+  std::size_t next = 0;
   for (const auto& p : probes_) {
     switch (p.source) {
       case Source::sph:
-        sample_sph_probe(*m.sph, p, out);
+        sample_sph_probe(sph_samples[next++], p, out);
         break;
       case Source::fe:
         sample_fe_probe(*m.fe, p, out);
@@ -185,8 +191,8 @@ void GaugeSampler::sample(const RunModel& m, double* out) const {
   for (const auto& q : sensors_) {
     std::array<double, 3> top{}, bottom{};
     if (q.source == Source::sph) {
-      top = sph_strain(*m.sph, top_x(m), q);
-      bottom = sph_strain(*m.sph, bottom_x(m), q);
+      top = sph_strain(sph_samples[next++], q);
+      bottom = sph_strain(sph_samples[next++], q);
     } else if (q.source == Source::fe) {
       const auto a = m.fe->strain(q.top), b = m.fe->strain(q.bottom);
       top = {a.eps_yy, a.eps_zz, a.eps_yz};

@@ -55,7 +55,7 @@ struct SensorSlot {
 
 class GaugeSampler {
  public:
-  GaugeSampler(const Scene& s, const RunModel& m);
+  GaugeSampler(const Scene& s, RunModel& m);
 
   std::size_t width() const {
     return probes_.size() * kProbeWidth + sensors_.size() * kSensorWidth;
@@ -72,6 +72,9 @@ class GaugeSampler {
   const Scene& scene_;
   std::vector<ProbeSlot> probes_;
   std::vector<SensorSlot> sensors_;
+  // The SPH's points, sampled at once (sph::Solver::sample: one collective a row on several
+  // ranks): each SPH probe's, then each SPH sensor's top and bottom.
+  std::vector<sph::SamplePoint> sph_points_;
 };
 
 // rows: n rows of gauges.width() doubles at out.time_s[0..n). Appends to

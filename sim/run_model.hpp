@@ -44,9 +44,15 @@ struct RunModel {
   double energy_scale() const;
   // Checkpoint of every solver built (and the tie).
   // Every SPH particle current on every rank (sph::Solver::synchronize; a collective).
-  // whole: the rates and the models' state too (a checkpoint).
+  // whole: the rates and the models' state too, and every FE node (a checkpoint).
   void synchronize(bool whole = false) {
     if (sph) sph->synchronize(whole);
+    if (whole && fe) fe->synchronize();
+  }
+  // Every FE node current on every rank (fe::Solver::synchronize; a collective): a plate
+  // snapshot.
+  void synchronize_plate() {
+    if (fe) fe->synchronize();
   }
   void save_state(io::Archive& archive) const;
   void load_state(const io::Archive& archive);

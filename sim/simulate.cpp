@@ -126,12 +126,16 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
     if (model.sph) snapshots = std::make_unique<output::SnapshotSeries>(options.out_dir);
     if (model.fe) plate_snapshots = std::make_unique<output::PlateSeries>(options.out_dir);
   }
-  // Every rank keeps the series' clock (the particles are gathered for a snapshot on all of
-  // them, halo.hpp); rank 0 writes.
-  const bool snapshot_series = !options.out_dir.empty() && scene.time.snapshot_interval_s > 0.0;
+  // Every rank keeps the series' clock (the particles and the plate's nodes are gathered for a
+  // snapshot on all of them, halo.hpp, fe/solver_share.cpp); rank 0 writes. The followers have
+  // no output directory: rank 0's decision is theirs.
+  unsigned series = !options.out_dir.empty() && scene.time.snapshot_interval_s > 0.0 ? 1u : 0u;
+  if (!comm.serial()) series = comm.bit_or(comm.rank() == 0 ? series : 0u);
+  const bool snapshot_series = series != 0u;
   double next_snapshot = 0.0;
   auto write_snapshots = [&](double time_s) {
     model.synchronize();
+    model.synchronize_plate();
     CpuScope c(timing.output);
     if (snapshots) snapshots->write(model.sph->particles(), time_s);
     if (plate_snapshots) plate_snapshots->write(*model.fe, time_s);
@@ -161,8 +165,9 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   Progress progress(scene.name.empty() ? "simulate" : "simulate " + scene.name,
                     options.progress && comm.rank() == 0);
   double t = model.time();
+  // The samples and the energy sums are collectives of their own (sph::Solver::sample, energy):
+  // the particles need no gathering for them.
   auto sample = [&](double* row_out) {
-    model.synchronize();
     CpuScope c(timing.gauges);
     gauges.sample(model, row_out);
   };

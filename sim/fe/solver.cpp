@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -27,6 +28,7 @@ Solver::Solver(const Scene& scene, Options options) : impl_(std::make_unique<Imp
   s.build_force_pulse(scene);
   s.choose_threads();
   s.split_columns();
+  for (const auto& p : s.pulse_nodes) s.watch(p.node);
 }
 
 Solver::~Solver() = default;
@@ -104,7 +106,33 @@ GaugeHandle Solver::locate_gauge(double y, double z, Face face) const {
 }
 
 SurfaceStrain Solver::strain(const GaugeHandle& h) const {
+  for (const auto& c : h.cells)
+    for (const std::size_t n : c.nodes) impl_->require_current(n, "a gauge's displacement");
   return gauge_strain(impl_->g, impl_->u[1].data(), impl_->u[2].data(), h);
+}
+
+namespace {
+template <class F>
+void for_probe_nodes(const Grid& g, const ProbeHandle& h, F&& f) {
+  for (const auto& c : h.cells)
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b)
+        for (int e = 0; e < 2; ++e) f(g.node(c.i + a, c.j + b, c.k + e));
+}
+}  // namespace
+
+void Solver::watch_nodes(const std::vector<std::size_t>& nodes) {
+  for (const std::size_t n : nodes) impl_->watch(n);
+}
+void Solver::watch(const GaugeHandle& h) {
+  for (const auto& c : h.cells)
+    for (const std::size_t n : c.nodes) impl_->watch(n);
+}
+void Solver::watch(const ProbeHandle& h) {
+  for_probe_nodes(impl_->g, h, [&](std::size_t n) { impl_->watch(n); });
+}
+void Solver::synchronize() {
+  impl_->gather_fields();
 }
 
 ProbeHandle Solver::find_probe(double x, double y, double z) const {
@@ -113,6 +141,7 @@ ProbeHandle Solver::find_probe(double x, double y, double z) const {
 
 PointSample Solver::probe(const ProbeHandle& h) const {
   const Impl& s = *impl_;
+  for_probe_nodes(s.g, h, [&](std::size_t n) { s.require_current(n, "a probe's state"); });
   const double* u[3] = {s.u[0].data(), s.u[1].data(), s.u[2].data()};
   const double* v[3] = {s.v[0].data(), s.v[1].data(), s.v[2].data()};
   return probe_cells(s.g, {s.lambda, s.mu, s.rho}, u, v, h);
@@ -127,18 +156,24 @@ SurfaceStrain Solver::surface_strain(double y, double z, Face face) const {
 }
 
 std::array<double, 3> Solver::displacement(std::size_t n) const {
-  return {impl_->u[0].at(n), impl_->u[1].at(n), impl_->u[2].at(n)};
+  const std::array<double, 3> out{impl_->u[0].at(n), impl_->u[1].at(n), impl_->u[2].at(n)};
+  impl_->require_current(n, "the displacement");
+  return out;
 }
 std::array<double, 3> Solver::velocity(std::size_t n) const {
-  return {impl_->v[0].at(n), impl_->v[1].at(n), impl_->v[2].at(n)};
+  const std::array<double, 3> out{impl_->v[0].at(n), impl_->v[1].at(n), impl_->v[2].at(n)};
+  impl_->require_current(n, "the velocity");
+  return out;
 }
 double Solver::mass(std::size_t n) const {
   return impl_->mass.at(n);
 }
 const std::vector<double>& Solver::displacements(int d) const {
+  impl_->require_whole("the displacements");
   return impl_->u[static_cast<std::size_t>(d)];
 }
 const std::vector<double>& Solver::velocities(int d) const {
+  impl_->require_whole("the velocities");
   return impl_->v[static_cast<std::size_t>(d)];
 }
 double Solver::shear_modulus() const {
@@ -174,6 +209,7 @@ void Solver::set_coupling_force(std::size_t node, const std::array<double, 3>& f
   if (node >= s.n_nodes)
     throw InputError("fe::Solver", "coupling force on a node that does not exist");
   auto& slot = s.coupling_slot[node];
+  s.watch(node);  // its work is summed on every rank
   if (slot < 0) {
     slot = static_cast<std::ptrdiff_t>(s.coupling.size());
     s.coupling.push_back({node, f});
@@ -190,6 +226,7 @@ void Solver::clear_coupling_forces() {
 
 void Solver::save_state(io::Archive& a) const {
   const Impl& s = *impl_;
+  s.require_whole("a checkpoint");
   static constexpr const char* kU[3] = {"fe/u0", "fe/u1", "fe/u2"};
   static constexpr const char* kV[3] = {"fe/v0", "fe/v1", "fe/v2"};
   for (int d = 0; d < 3; ++d) a.put(kU[d], s.u[d]), a.put(kV[d], s.v[d]);
@@ -212,6 +249,7 @@ void Solver::load_state(const io::Archive& a) {
     s.u[d] = a.get(kU[d], s.u[d].size());
     s.v[d] = a.get(kV[d], s.v[d].size());
   }
+  s.fields_current = true;
   s.t = a.scalar("fe/t");
   s.dt_last = a.scalar("fe/dt_last");
   s.nsteps = a.count("fe/steps");

@@ -130,6 +130,18 @@ class Solver {
   using Field = std::function<std::array<double, 3>(double x, double y, double z)>;
   void set_initial_state(const Field& u, const Field& v);
 
+  // Over several ranks (Options::comm) a rank updates only the nodes of its own rows, so
+  // another rank's nodes are stale on it after a step, except those watched: every step shares
+  // them with every rank. Register what is read at every step (the tie's nodes, the gauges'
+  // and probes' cells; the pulse's and the coupling forces' nodes are watched by the solver);
+  // the same calls on every rank. synchronize() (a collective) makes every node current on
+  // every rank, for the readers of whole fields (snapshots, checkpoints). Reading a node that
+  // is not current throws std::logic_error. One rank: all no-ops.
+  void watch_nodes(const std::vector<std::size_t>& nodes);
+  void watch(const GaugeHandle& g);
+  void watch(const ProbeHandle& h);
+  void synchronize();
+
   // Nodes on the boundary of the cut-out SPH region (all i), for the tie.
   const std::vector<std::size_t>& tie_nodes() const;
   // Extra nodal forces (N) acting from the current time on (used by the next

@@ -41,7 +41,20 @@ struct Solver::Impl {
   // a grid of fewer columns than ranks: every rank computes all).
   std::vector<std::size_t> columns;
   std::vector<double> row_buffer, mine, all;  // exchange buffers
-  std::vector<double> block_sums;             // the update's energy sums per block of nodes
+  // The update's energy sums (strain, kinetic, dissipated) per line of nodes (i, j): every
+  // line summed along k by the rank that owns it, the lines added in index order on every
+  // rank, so the totals have the same bits on any rank and thread count.
+  std::vector<double> line_sums;
+  // Over several ranks a rank updates only the nodes of its own rows (owned_row_first/last);
+  // the others' nodes it holds are stale, but for the watched ones (the tie's, the pulse's,
+  // the gauges' and probes': read on every rank at every step), which every step shares, and
+  // for the boundary rows its elements read. synchronize() makes every node current.
+  std::vector<std::size_t> watched;
+  std::vector<unsigned char> is_watched;   // per node (distributed only)
+  std::vector<std::size_t> watched_order;  // the watched nodes grouped by owner rank
+  std::vector<std::size_t> share_counts;   // values each rank sends at a step
+  bool share_plan_stale = true;
+  bool fields_current = true;  // every node current on this rank
   // The modelled part of the plate in-plane (from a symmetry plane, if any).
   double ylo = 0, yhi = 0, zlo = 0, zhi = 0;
   double uncovered[4] = {0, 0, 0, 0};  // per cut-out edge: depth of the band left uncovered, m
@@ -80,15 +93,31 @@ struct Solver::Impl {
   void internal_forces();                          // a[d] = K u (force, before conversion)
   void column_forces(int colour, int j0, int j1);  // the columns of one colour in [j0, j1)
   bool distributed() const { return columns.size() > 2; }
-  // Rows of nodes [j0, j1] as one span per component and i: pack (to_buffer) or unpack.
-  void copy_rows(int j0, int j1, double* buffer, bool to_buffer);
+  // Whose rows this rank updates (every rank all of them when not distributed).
+  std::size_t my_share() const {
+    return distributed() ? static_cast<std::size_t>(opt.comm.rank()) : 0;
+  }
+  // Rows of nodes [j0, j1] of field f as one span per component and i: pack (to_buffer) or
+  // unpack; returns the end of the span in buffer.
+  double* copy_rows(std::vector<double> (&f)[3], int j0, int j1, double* buffer, bool to_buffer);
   void exchange_boundary_rows();  // after colour 0: the partial sums of the shared rows
-  void gather_rows();             // after colour 1: every rank's rows to every rank
   int owned_row_first(std::size_t rank) const;
   int owned_row_last(std::size_t rank) const;  // inclusive
+  int row_owner(int j) const;
+  std::size_t owned_lines(std::size_t rank) const;  // (nx + 1) x its rows
   std::vector<NodalForce> external_forces(double time) const;
   template <bool Damped>
   void update(double dt, const std::vector<NodalForce>& ext);
+  // After the update (solver_share.cpp): the boundary rows' u to the rank beside, the watched
+  // nodes' u and v and the line sums to every rank.
+  void share_after_update();
+  void exchange_boundary_displacements();
+  void plan_sharing();
+  void watch(std::size_t node);
+  bool current(std::size_t node) const;
+  void require_current(std::size_t node, const char* what) const;
+  void require_whole(const char* what) const;  // every node current
+  void gather_fields();                        // every node current on every rank
 };
 
 }  // namespace hvi::sim::fe

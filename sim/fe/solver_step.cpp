@@ -35,7 +35,7 @@ void Solver::Impl::step(double dt) {
 // of nodes j0 it shares with the rank below gets its colour-0 contributions on one of the two
 // ranks and its colour-1 contributions on the other: the colour-0 rank hands its partial sums
 // over before colour 1 and the other rank goes on adding to them, so that the sum is the
-// one-rank sum, bit for bit. Then every rank's rows go to every rank.
+// one-rank sum, bit for bit. The owner of a row updates its nodes (update).
 void Solver::Impl::internal_forces() {
   const auto me = static_cast<std::size_t>(opt.comm.rank());
   const int j0 = distributed() ? static_cast<int>(columns[me]) : 0;
@@ -52,7 +52,6 @@ void Solver::Impl::internal_forces() {
   column_forces(0, j0, j1);
   if (distributed()) exchange_boundary_rows();
   column_forces(1, j0, j1);
-  if (distributed()) gather_rows();
 }
 
 void Solver::Impl::column_forces(int colour, int j0, int j1) {
@@ -91,17 +90,19 @@ void Solver::Impl::column_forces(int colour, int j0, int j1) {
   }
 }
 
-void Solver::Impl::copy_rows(int j0, int j1, double* buffer, bool to_buffer) {
+double* Solver::Impl::copy_rows(std::vector<double> (&f)[3], int j0, int j1, double* buffer,
+                                bool to_buffer) {
   const std::size_t run = static_cast<std::size_t>(j1 - j0 + 1) * (g.nz + 1);
   for (int d = 0; d < 3; ++d)
     for (int i = 0; i <= g.nx; ++i) {
-      double* row = a[d].data() + g.node(i, j0, 0);
+      double* row = f[d].data() + g.node(i, j0, 0);
       if (to_buffer)
         std::copy_n(row, run, buffer);
       else
         std::copy_n(buffer, run, row);
       buffer += run;
     }
+  return buffer;
 }
 
 // The row b between rank r - 1 (column b - 1) and rank r (column b): the rank whose column
@@ -115,20 +116,20 @@ void Solver::Impl::exchange_boundary_rows() {
   // Sends first, then receives: each shared row goes one way only, so no two ranks wait on
   // each other's sends.
   if (me > 0 && (lower & 1) == 0) {
-    copy_rows(lower, lower, row_buffer.data(), true);
+    copy_rows(a, lower, lower, row_buffer.data(), true);
     opt.comm.send(me - 1, row_buffer, kTag);
   }
   if (me + 1 < ranks && ((upper - 1) & 1) == 0) {
-    copy_rows(upper, upper, row_buffer.data(), true);
+    copy_rows(a, upper, upper, row_buffer.data(), true);
     opt.comm.send(me + 1, row_buffer, kTag);
   }
   if (me > 0 && (lower & 1) == 1) {
     opt.comm.receive(me - 1, row_buffer, kTag);
-    copy_rows(lower, lower, row_buffer.data(), false);
+    copy_rows(a, lower, lower, row_buffer.data(), false);
   }
   if (me + 1 < ranks && ((upper - 1) & 1) == 1) {
     opt.comm.receive(me + 1, row_buffer, kTag);
-    copy_rows(upper, upper, row_buffer.data(), false);
+    copy_rows(a, upper, upper, row_buffer.data(), false);
   }
 }
 
@@ -141,26 +142,14 @@ int Solver::Impl::owned_row_last(std::size_t rank) const {
   const int upper = static_cast<int>(columns[rank + 1]);
   return rank + 2 == columns.size() || (upper & 1) == 0 ? upper : upper - 1;
 }
-
-void Solver::Impl::gather_rows() {
-  const std::size_t ranks = columns.size() - 1;
-  const std::size_t per_row = 3 * static_cast<std::size_t>(g.nx + 1) * (g.nz + 1);
-  std::vector<std::size_t> counts(ranks);
-  std::size_t total = 0;
-  for (std::size_t r = 0; r < ranks; ++r) {
-    counts[r] = per_row * static_cast<std::size_t>(owned_row_last(r) - owned_row_first(r) + 1);
-    total += counts[r];
-  }
-  const auto me = static_cast<std::size_t>(opt.comm.rank());
-  mine.resize(counts[me]);
-  copy_rows(owned_row_first(me), owned_row_last(me), mine.data(), true);
-  all.resize(total);
-  opt.comm.allgatherv(mine, counts, all);
-  std::size_t at = 0;
-  for (std::size_t r = 0; r < ranks; ++r) {
-    if (r != me) copy_rows(owned_row_first(r), owned_row_last(r), all.data() + at, false);
-    at += counts[r];
-  }
+int Solver::Impl::row_owner(int j) const {
+  std::size_t r = 0;
+  while (r + 2 < columns.size() && j > owned_row_last(r)) ++r;
+  return static_cast<int>(r);
+}
+std::size_t Solver::Impl::owned_lines(std::size_t rank) const {
+  return static_cast<std::size_t>(g.nx + 1) *
+         static_cast<std::size_t>(owned_row_last(rank) - owned_row_first(rank) + 1);
 }
 
 std::vector<NodalForce> Solver::Impl::external_forces(double time) const {
@@ -178,7 +167,8 @@ std::vector<NodalForce> Solver::Impl::external_forces(double time) const {
 // Leapfrog (central difference) update of every node from the forces in a (= K u_n):
 //   v_{n+1/2} = ((1 - c h/2) v_{n-1/2} + h (F_n - K u_n) / m) / (1 + c h/2),
 //   h = (dt_{n-1/2} + dt_{n+1/2}) / 2,  u_{n+1} = u_n + dt v_{n+1/2}.
-// One pass; it also sums the energy at t_n (kinetic 1/2 m v_{n-1/2}.v_{n+1/2}).
+// One pass over this rank's nodes; it also sums the energy at t_n (kinetic
+// 1/2 m v_{n-1/2}.v_{n+1/2}). The forced nodes are watched: current on every rank.
 template <bool Damped>
 void Solver::Impl::update(double dt, const std::vector<NodalForce>& ext) {
   const double h = 0.5 * (dt_last + dt);
@@ -194,8 +184,6 @@ void Solver::Impl::update(double dt, const std::vector<NodalForce>& ext) {
       v_ext[3 * q + static_cast<std::size_t>(d)] = v[d][e.node];
     }
   }
-  double w_step = 0.0, w_ahead = 0.0;
-  const std::size_t N = n_nodes;
   double* __restrict ux = u[0].data();
   double* __restrict uy = u[1].data();
   double* __restrict uz = u[2].data();
@@ -210,14 +198,17 @@ void Solver::Impl::update(double dt, const std::vector<NodalForce>& ext) {
   const double* __restrict iz = im[2].data();
   const double* __restrict ms = mass.data();
   const double* __restrict cd = Damped ? damp.data() : nullptr;
-  // The energy sums in fixed blocks of nodes, each block in one order, the blocks in index
-  // order: the same bits on any thread count (and so on any rank count, docs/mpi.md).
-  constexpr std::size_t kBlock = 4096;
-  const std::size_t node_blocks = (N + kBlock - 1) / kBlock;
-  block_sums.resize(3 * node_blocks);
+  // This rank's rows, line by line (i, j); each line's energy sums along k in one order.
+  const std::size_t share = my_share();
+  const int jo0 = owned_row_first(share), rows = owned_row_last(share) - jo0 + 1;
+  const std::size_t line = static_cast<std::size_t>(g.nz + 1);
+  const long my_lines = static_cast<long>(g.nx + 1) * rows;
+  line_sums.resize(3 * static_cast<std::size_t>(g.nx + 1) * static_cast<std::size_t>(g.ny + 1));
 #pragma omp parallel for schedule(static) num_threads(threads)
-  for (std::size_t b = 0; b < node_blocks; ++b) {
-    const std::size_t n0 = b * kBlock, n1 = std::min(N, n0 + kBlock);
+  for (long q = 0; q < my_lines; ++q) {
+    const std::size_t L = static_cast<std::size_t>(q / rows) * static_cast<std::size_t>(g.ny + 1) +
+                          static_cast<std::size_t>(jo0 + q % rows);
+    const std::size_t n0 = L * line, n1 = n0 + line;
     double se = 0.0, ke = 0.0, diss = 0.0;
 #pragma omp simd reduction(+ : se, ke, diss)
     for (std::size_t n = n0; n < n1; ++n) {
@@ -225,10 +216,10 @@ void Solver::Impl::update(double dt, const std::vector<NodalForce>& ext) {
       const double ox = vx[n], oy = vy[n], oz = vz[n];
       double nx, ny, nz;
       if constexpr (Damped) {
-        const double c = cd[n], p = 1.0 - 0.5 * h * c, q = 1.0 / (1.0 + 0.5 * h * c);
-        nx = (p * ox - h * fx[n] * ix[n]) * q;
-        ny = (p * oy - h * fy[n] * iy[n]) * q;
-        nz = (p * oz - h * fz[n] * iz[n]) * q;
+        const double c = cd[n], p = 1.0 - 0.5 * h * c, r = 1.0 / (1.0 + 0.5 * h * c);
+        nx = (p * ox - h * fx[n] * ix[n]) * r;
+        ny = (p * oy - h * fy[n] * iy[n]) * r;
+        nz = (p * oz - h * fz[n] * iz[n]) * r;
         const double va = 0.5 * (ox + nx), vb = 0.5 * (oy + ny), vc = 0.5 * (oz + nz);
         diss += h * c * ms[n] * (va * va + vb * vb + vc * vc);
       } else {
@@ -244,11 +235,13 @@ void Solver::Impl::update(double dt, const std::vector<NodalForce>& ext) {
       uy[n] += dt * ny;
       uz[n] += dt * nz;
     }
-    block_sums[3 * b] = se, block_sums[3 * b + 1] = ke, block_sums[3 * b + 2] = diss;
+    line_sums[3 * L] = se, line_sums[3 * L + 1] = ke, line_sums[3 * L + 2] = diss;
   }
+  if (distributed()) share_after_update();
   double se = 0.0, ke = 0.0, diss = 0.0;
-  for (std::size_t b = 0; b < node_blocks; ++b)
-    se += block_sums[3 * b], ke += block_sums[3 * b + 1], diss += block_sums[3 * b + 2];
+  for (std::size_t L = 0; 3 * L < line_sums.size(); ++L)
+    se += line_sums[3 * L], ke += line_sums[3 * L + 1], diss += line_sums[3 * L + 2];
+  double w_step = 0.0, w_ahead = 0.0;
   // Strain energy: 1/2 u.K u with the external part taken back out of a.
   for (std::size_t q = 0; q < ext.size(); ++q) {
     const auto& e = ext[q];

@@ -104,6 +104,39 @@ int Halo::columns(const Particles& P, std::size_t i, std::uint64_t* out) const {
   return nz;
 }
 
+template <class F>
+bool Halo::for_readers(const Particles& P, std::size_t i, F&& to) const {
+  const auto ranks = static_cast<std::size_t>(comm_.size());
+  const auto me = static_cast<std::size_t>(comm_.rank());
+  std::uint64_t col[16];
+  const int nc = columns(P, i, col);
+  bool mine = false;
+  for (std::size_t r = 0; r < ranks; ++r) {
+    const std::uint64_t lo = bounds_[r] > halo_columns_ ? bounds_[r] - halo_columns_ : 0;
+    const std::uint64_t hi = bounds_[r + 1] + halo_columns_;
+    bool reads = false;
+    for (int a = 0; a < nc && !reads; ++a) reads = col[a] >= lo && col[a] < hi;
+    if (!reads) continue;
+    if (r == me)
+      mine = true;
+    else
+      to(r);
+  }
+  return mine;
+}
+
+bool Halo::owns(std::size_t i) const {
+  return std::binary_search(owned_.begin(), owned_.end(), static_cast<std::uint32_t>(i));
+}
+
+std::size_t Halo::slab_of(double z) const {
+  const double c = std::floor((z - frame_.bz) / frame_.cs);
+  const std::uint64_t col =
+      !(c > 0.0) ? 0 : std::min(frame_.ncz - 1, static_cast<std::uint64_t>(std::min(c, 1e18)));
+  const auto at = std::upper_bound(bounds_.begin() + 1, bounds_.end() - 1, col);
+  return static_cast<std::size_t>(at - (bounds_.begin() + 1));
+}
+
 std::pair<std::uint64_t, std::uint64_t> Halo::own_keys() const {
   const auto me = static_cast<std::size_t>(comm_.rank());
   const std::uint64_t plane = frame_.ncx * frame_.ncy;
@@ -213,28 +246,9 @@ std::optional<CellFrame> Halo::exchange(Particles& P, Rates& R, Constitutive& mo
   for (auto& s : send_) s.clear();
   const Record rec(P, R, Content::step);
   std::vector<std::uint8_t> keep(n, 0);
-  std::uint64_t col[16];
-  for (const std::uint32_t i : owned_) {
-    const int nc = columns(P, i, col);
-    for (std::size_t r = 0; r < ranks; ++r) {
-      const std::uint64_t lo = bounds_[r] > halo_columns_ ? bounds_[r] - halo_columns_ : 0;
-      const std::uint64_t hi = bounds_[r + 1] + halo_columns_;
-      bool reads = false;
-      for (int a = 0; a < nc && !reads; ++a) reads = col[a] >= lo && col[a] < hi;
-      if (!reads) continue;
-      if (r == me)
-        keep[i] = 1;
-      else
-        rec.append(i, models, send_[r]);
-    }
-  }
-  out_.clear();
-  out_counts_.assign(ranks, 0);
-  for (std::size_t r = 0; r < ranks; ++r) {
-    out_.insert(out_.end(), send_[r].begin(), send_[r].end());
-    out_counts_[r] = send_[r].size();
-  }
-  comm_.alltoallv(out_, out_counts_, in_, in_counts_);
+  for (const std::uint32_t i : owned_)
+    if (for_readers(P, i, [&](std::size_t r) { rec.append(i, models, send_[r]); })) keep[i] = 1;
+  send_records();
   sent_total_ += out_.size() / rec.width;
   for (std::size_t q = 0; q + rec.width <= in_.size(); q += rec.width)
     keep[rec.unpack(in_.data() + q, models)] = 1;
@@ -249,6 +263,27 @@ std::optional<CellFrame> Halo::exchange(Particles& P, Rates& R, Constitutive& mo
     if (c >= bounds_[me] && c < bounds_[me + 1]) owned_.push_back(static_cast<std::uint32_t>(i));
   }
   return frame_;
+}
+
+void Halo::send_records() {
+  const auto ranks = static_cast<std::size_t>(comm_.size());
+  out_.clear();
+  out_counts_.assign(ranks, 0);
+  for (std::size_t r = 0; r < ranks; ++r) {
+    out_.insert(out_.end(), send_[r].begin(), send_[r].end());
+    out_counts_[r] = send_[r].size();
+  }
+  comm_.alltoallv(out_, out_counts_, in_, in_counts_);
+}
+
+void Halo::refresh(Particles& P, Rates& R, Constitutive& models) {
+  for (auto& s : send_) s.clear();
+  const Record rec(P, R, Content::particles);
+  for (const std::uint32_t i : owned_)
+    for_readers(P, i, [&](std::size_t r) { rec.append(i, models, send_[r]); });
+  send_records();
+  for (std::size_t q = 0; q + rec.width <= in_.size(); q += rec.width)
+    rec.unpack(in_.data() + q, models);
 }
 
 void Halo::share(std::span<const double> mine, std::vector<double>& all) {

@@ -22,9 +22,11 @@
 //   whole build does, and every sum of the pair pass takes the operands of a one-rank run in
 //   its order. The split decides who computes a value, never the value: the results are those
 //   of one rank, bit for bit, on any rank count and any split.
-// - Between exchanges only the owned and halo particles are current on a rank; synchronize()
-//   (a collective) makes every particle current on every rank, for the readers of the whole
-//   state (gauges, energy sums, snapshots, checkpoints, the hole).
+// - Between exchanges only the owned particles are current on a rank, and the halo as the
+//   exchange left it. refresh() (a collective) brings the halo up to date, for a point sample
+//   by the rank whose slab holds the point (Solver::sample); synchronize() (a collective) makes
+//   every particle current on every rank, for the readers of the whole state (snapshots,
+//   checkpoints, the hole).
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -64,6 +66,13 @@ class Halo {
   // Every rank's owned particles to every rank, with what `content` names. The halo stays as the
   // last exchange left it (the next exchange starts from the owned particles).
   void synchronize(Particles& particles, Rates& rates, Constitutive& models, Content content);
+  // The owned particles' state (Content::particles) to every rank whose halo holds them, by the
+  // last exchange's rule (the same frame and slabs): every known particle current again.
+  void refresh(Particles& particles, Rates& rates, Constitutive& models);
+  // Whether this rank owns particle i; the rank whose slab holds the height z (the nearest slab
+  // for a z outside the frame).
+  bool owns(std::size_t i) const;
+  std::size_t slab_of(double z) const;
 
   // Every rank's `mine`, concatenated in rank order, on every rank (`all`, kept by the caller).
   void share(std::span<const double> mine, std::vector<double>& all);
@@ -80,10 +89,16 @@ class Halo {
  private:
   // The z columns of particle i and of its mirror images (identity first); returns the count.
   int columns(const Particles& P, std::size_t i, std::uint64_t* out) const;
+  // Calls to(r) for every other rank r whose slab or halo holds owned particle i or an image of
+  // it; returns whether this rank's does.
+  template <class F>
+  bool for_readers(const Particles& P, std::size_t i, F&& to) const;
   void split(const std::vector<double>& cost);
   // Keeps the last slabs (in this step's frame) unless the costliest rank's share of `cost`
   // passes the mean by more than kImbalanceBound; returns whether it kept them.
   bool keep_slabs(const std::vector<double>& cost);
+  // send_[r] to rank r, for every r; what the others sent this rank lands in in_.
+  void send_records();
 
   par::Comm comm_;
   double reach_ = 0.0;  // 2h: the ghosts' reach

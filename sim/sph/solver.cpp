@@ -161,6 +161,7 @@ class Solver::Impl {
   bool fresh = true, fresh_all = true;
   double busy_s = 0.0;  // this rank's compute time in the last step (the balance)
   std::vector<double> shared, shared_mine;  // Halo::share's buffers
+  std::vector<double> energy_terms;         // fill_energy_terms
   double t = 0.0;
   std::size_t nsteps = 0;
   double dt_stable = 0.0;
@@ -310,6 +311,84 @@ class Solver::Impl {
     cells.build(P, ghosts, h);
     fresh = true;
     fresh_all = whole;
+  }
+
+  // Particle i's kinetic and internal energy at energy_terms[2i], [2i + 1], for the particles
+  // `only` names (or all): one loop for the one-rank and the distributed sums, so that both add
+  // the same rounded terms.
+  void fill_energy_terms(const std::vector<std::uint32_t>* only) {
+    energy_terms.resize(2 * P.size());
+    for_particles(only, [&](std::size_t i) {
+      energy_terms[2 * i] =
+          0.5 * P.mass[i] * (P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i] + P.vz[i] * P.vz[i]);
+      energy_terms[2 * i + 1] = P.mass[i] * P.e[i];
+    });
+  }
+
+  EnergyBudget energy_sums() {
+    if (!halo || fresh) {
+      fill_energy_terms(nullptr);
+    } else {
+      fill_energy_terms(&halo->owned());
+      shared_mine.clear();
+      for (const std::uint32_t i : halo->owned())
+        shared_mine.insert(shared_mine.end(),
+                           {double(i), energy_terms[2 * i], energy_terms[2 * i + 1]});
+      halo->share(shared_mine, shared);
+      for (std::size_t q = 0; q + 3 <= shared.size(); q += 3) {
+        const auto i = static_cast<std::size_t>(shared[q]);
+        energy_terms[2 * i] = shared[q + 1], energy_terms[2 * i + 1] = shared[q + 2];
+      }
+    }
+    EnergyBudget b;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      b.kinetic_j += energy_terms[2 * i];
+      if (!driven.flag[i]) b.kinetic_free_j += energy_terms[2 * i];
+      b.internal_j += energy_terms[2 * i + 1];
+    }
+    b.boundary_work_j = boundary_work;
+    b.floor_j = constitutive.floor_energy_j();
+    b.floor_events = constitutive.floor_events();
+    return b;
+  }
+
+  std::vector<PointSample> sample_points(std::span<const SamplePoint> points) {
+    std::vector<PointSample> out(points.size());
+    auto at = [&](const SamplePoint& q, std::size_t k) {
+      if (q.follow)
+        out[k] = sample_at(P, ghosts, cells, h, P.x[*q.follow], P.y[*q.follow], P.z[*q.follow]);
+      else
+        out[k] = sample_at(P, ghosts, cells, h, q.x, q.y, q.z);
+    };
+    if (!halo || fresh) {
+      for (std::size_t k = 0; k < points.size(); ++k) at(points[k], k);
+      return out;
+    }
+    halo->refresh(P, rates, constitutive);
+    const auto me = static_cast<std::size_t>(comm.rank());
+    constexpr std::size_t kWidth = 7 + 6 + 9;  // k, valid, p, rho, v; stress; displacement gradient
+    shared_mine.clear();
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const SamplePoint& q = points[k];
+      if (q.follow ? !halo->owns(*q.follow) : halo->slab_of(q.z) != me) continue;
+      at(q, k);
+      const PointSample& s = out[k];
+      shared_mine.insert(shared_mine.end(),
+                         {double(k), s.valid ? 1.0 : 0.0, s.p, s.rho, s.vx, s.vy, s.vz});
+      shared_mine.insert(shared_mine.end(), s.stress.begin(), s.stress.end());
+      shared_mine.insert(shared_mine.end(), s.displacement_gradient.begin(),
+                         s.displacement_gradient.end());
+    }
+    halo->share(shared_mine, shared);
+    for (std::size_t q = 0; q + kWidth <= shared.size(); q += kWidth) {
+      const double* r = shared.data() + q;
+      PointSample& s = out[static_cast<std::size_t>(r[0])];
+      s.valid = r[1] != 0.0;
+      s.p = r[2], s.rho = r[3], s.vx = r[4], s.vy = r[5], s.vz = r[6];
+      std::copy_n(r + 7, 6, s.stress.begin());
+      std::copy_n(r + 13, 9, s.displacement_gradient.begin());
+    }
+    return out;
   }
 
   void require_fresh(const char* what, bool whole = false) const {
@@ -498,23 +577,17 @@ void Solver::load_state(const io::Archive& a) {
 }
 
 EnergyBudget Solver::energy() const {
-  impl_->require_fresh("energy");
-  const Particles& P = impl_->P;
-  EnergyBudget b;
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    b.kinetic_j += 0.5 * P.mass[i] * (P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i] + P.vz[i] * P.vz[i]);
-    b.internal_j += P.mass[i] * P.e[i];
-  }
-  b.boundary_work_j = impl_->boundary_work;
-  b.floor_j = energy_floor_j();
-  b.floor_events = impl_->constitutive.floor_events();
-  return b;
+  return impl_->energy_sums();
 }
 
 PointSample Solver::sample(double x, double y, double z) const {
   const Impl& s = *impl_;
   s.require_fresh("sample");
   return sample_at(s.P, s.ghosts, s.cells, s.h, x, y, z);
+}
+
+std::vector<PointSample> Solver::sample(std::span<const SamplePoint> points) {
+  return impl_->sample_points(points);
 }
 
 // What the units run, in summary.json's words (solver.hpp).

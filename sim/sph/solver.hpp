@@ -37,6 +37,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -88,6 +89,7 @@ struct SolverOptions {
 
 struct EnergyBudget {
   double kinetic_j = 0.0;
+  double kinetic_free_j = 0.0;  // of the particles that are not driven (the tie's band)
   double internal_j = 0.0;
   // Work done on the particles by imposed (driven) kinematics, so that
   // total_j() is conserved by an exact integrator.
@@ -110,6 +112,12 @@ struct PointSample {
   double vx = 0.0, vy = 0.0, vz = 0.0;
   std::array<double, 6> stress{};  // full stress -p I + s, tension positive
   std::array<double, 9> displacement_gradient{};
+};
+
+// A point to sample: fixed, or the current position of the particle it follows.
+struct SamplePoint {
+  double x = 0.0, y = 0.0, z = 0.0;
+  std::optional<std::size_t> follow;
 };
 
 // The instruction set of the pair pass's clone this CPU runs: "avx512", "avx2" or "baseline"
@@ -135,9 +143,10 @@ class Solver {
   void advance(double dt);
   // On several ranks the particles are distributed (sim/sph/halo.hpp): between two calls of
   // synchronize() (a collective: every rank calls it at the same step) a rank holds current
-  // state only for its own particles and their halo, and particles(), energy() and sample()
-  // throw std::logic_error; save_state() needs a `whole` one (the rates and the models' state
-  // as well). On one rank every particle is always current and this does nothing.
+  // state only for its own particles and their halo, and particles() and the one-point
+  // sample() throw std::logic_error (energy() and the many-point sample() are collectives that
+  // need no gathering); save_state() needs a `whole` one (the rates and the models' state as
+  // well). On one rank every particle is always current and this does nothing.
   void synchronize(bool whole = false);
   // Whether the particles are distributed, and the particle records this rank has sent to
   // others in the steps' exchanges so far (0 when they are not).
@@ -159,10 +168,17 @@ class Solver {
   void save_state(io::Archive& archive) const;
   void load_state(const io::Archive& archive);
 
+  // The sums over the particles, in particle order on any rank count (with distributed
+  // particles a collective: each rank's terms for its own particles go to every rank).
   EnergyBudget energy() const;
   // EnergyBudget::floor_j alone, without the sums over the particles.
   double energy_floor_j() const;
   PointSample sample(double x, double y, double z) const;
+  // sample() at each point, in their order. With distributed particles a collective (the same
+  // points on every rank): the rank whose slab holds a point (a followed particle's owner)
+  // samples it from its own particles and its halo, brought up to date first
+  // (Halo::refresh), and every rank receives every sample; the bits are one rank's.
+  std::vector<PointSample> sample(std::span<const SamplePoint> points);
 
   // What runs, in the vocabulary of summary.json: "sph", "shock_eos" |
   // "linear_eos", "steinberg_guinan" | "elastic_plastic",

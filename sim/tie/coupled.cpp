@@ -104,6 +104,7 @@ Coupled::Coupled(sph::Solver& sph, fe::Solver& fe, bool subcycling, double fe_st
         }
     bonds_.push_back(b);
   }
+  fe_.watch_nodes(nodes_);  // read on every rank at every step
   pos_.resize(3 * bonds_.size());
   vel_.resize(3 * bonds_.size());
   node_f_.resize(nodes_.size());
@@ -255,6 +256,7 @@ std::array<double, 3> Coupled::momentum() const {
     p[1] += P.mass[i] * P.vy[i];
     p[2] += P.mass[i] * P.vz[i];
   }
+  fe_.synchronize();
   const std::size_t nn = fe_.grid().node_count();
   for (std::size_t n = 0; n < nn; ++n) {
     const double m = fe_.mass(n);
@@ -275,18 +277,14 @@ std::array<double, 3> Coupled::momentum() const {
 
 Energy Coupled::energy() const {
   Energy e;
-  const auto& P = sph_.particles();
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    e.sph_internal_j += P.mass[i] * P.e[i];
-    if (!is_driven_[i])
-      e.sph_kinetic_free_j +=
-          0.5 * P.mass[i] * (P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i] + P.vz[i] * P.vz[i]);
-  }
+  const auto sph = sph_.energy();  // a collective with distributed particles
+  e.sph_internal_j = sph.internal_j;
+  e.sph_kinetic_free_j = sph.kinetic_free_j;
   const auto fe = fe_.energy();
   e.fe_j = fe.total_j + fe.dissipated_j;
   e.coupling_work_j = coupling_work_;
   e.pulse_work_j = fe.external_work_j - e.coupling_work_j;
-  e.sph_floor_j = sph_.energy_floor_j();
+  e.sph_floor_j = sph.floor_j;
   e.total_j = e.sph_kinetic_free_j + e.sph_internal_j - e.sph_floor_j + e.fe_j - e.pulse_work_j;
   e.scale_j = e.sph_kinetic_free_j + std::abs(e.sph_internal_j) + e.fe_j;
   return e;

@@ -179,6 +179,95 @@ TEST_F(MpiCli, CheckpointOfOneRankContinuesOnTwo) {
   expect_restart_on(2, sets_);
 }
 
+// The FE far field is distributed too: a rank updates the nodes of its own rows
+// (sim/fe/solver_share.cpp). A checkpoint and a plate snapshot written on two ranks gather every
+// node and particle: the run continued from it on one rank ends with the uninterrupted run's
+// gauges and snapshots.
+TEST_F(MpiCli, CheckpointOfTwoRanksContinuesOnOne) {
+  std::string whole_run = sets_;  // `simulate` draws no scalograms
+  whole_run.erase(whole_run.find(" --no-scalograms"), 16);
+  std::string first_half = whole_run;
+  first_half.replace(first_half.find("time.end_s=20e-6"), 16, "time.end_s=6e-6");
+  const fs::path whole = dir_ / "whole", parts = dir_ / "parts";
+  ASSERT_EQ(run("simulate " + scene_ + whole_run + " --out " + whole.string()).code, 0);
+  // A checkpoint at every step: the last one is the state before the run's last step.
+  Result r = mpirun(2, "simulate " + scene_ + first_half + " --checkpoint-interval-s 1e-9 --out " +
+                           parts.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(parts / "checkpoint.h5"));
+  EXPECT_EQ(slurp(whole / "snapshots/plate_00001.h5"), slurp(parts / "snapshots/plate_00001.h5"));
+  r = run("simulate " + scene_ + whole_run + " --out " + parts.string() + " --restart " +
+          (parts / "checkpoint.h5").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"gauges.h5", "snapshots/plate_00004.h5", "snapshots/particles_00004.h5"})
+    EXPECT_EQ(slurp(whole / f), slurp(parts / f)) << f;
+}
+
+// Gauges inside the particles on every rank's slab: fixed probes at several heights z (the
+// slabs' axis), a probe that follows the material and a sensor whose faces the particles give.
+// Each is sampled by the rank whose slab holds it, from its halo brought up to date
+// (sph::Solver::sample), and the energy sums take every rank's terms in particle order: no
+// gathering of the particles, and the gauges of one rank, bit for bit, on two and three.
+TEST_F(MpiCli, GaugesInTheParticlesAreSampledWhereTheirSlabIs) {
+  const fs::path scene = dir_ / "gauges.toml";
+  std::ofstream(scene) << slurp(scene_) << R"(
+[[probes]]
+id = "z2"
+x_m = 0.0
+y_m = 0.002
+z_m = 0.002
+
+[[probes]]
+id = "z4"
+x_m = 0.0
+y_m = 0.001
+z_m = 0.004
+
+[[probes]]
+id = "z6"
+x_m = 0.0005
+y_m = 0.003
+z_m = 0.0055
+
+[[probes]]
+id = "follows"
+x_m = -0.0005
+y_m = 0.0015
+z_m = 0.005
+follow = "material"
+
+[[sensors]]
+id = "S5"
+y_m = 0.003
+z_m = 0.005
+)";
+  std::string sets = sets_;
+  sets.erase(sets.find(" --no-scalograms"), 16);
+  sets.replace(sets.find("time.end_s=20e-6"), 16, "time.end_s=8e-6");
+  const fs::path one = dir_ / "one", two = dir_ / "two", three = dir_ / "three";
+  ASSERT_EQ(run("simulate " + scene.string() + sets + " --out " + one.string()).code, 0);
+  Result r = mpirun(2, "simulate " + scene.string() + sets + " --out " + two.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = mpirun(3, "simulate " + scene.string() + sets + " --out " + three.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto s1 = nlohmann::json::parse(slurp(one / "summary.json"));
+  auto gauge = [&](const std::string& id) {
+    for (const auto& g : s1["gauges"])
+      if (g["id"] == id) return g;
+    return nlohmann::json{};
+  };
+  for (const char* id : {"z2", "z4", "z6", "follows"}) {
+    const auto g = gauge(id);
+    EXPECT_EQ(g["source"], "sph") << id << ": " << g;
+    EXPECT_GT(g["peak_pressure_pa"].get<double>(), 0.0) << id << ": " << g;
+  }
+  EXPECT_EQ(gauge("S5")["source"], "sph") << gauge("S5");
+  EXPECT_EQ(slurp(one / "gauges.h5"), slurp(two / "gauges.h5"));
+  EXPECT_EQ(slurp(one / "gauges.h5"), slurp(three / "gauges.h5"));
+  EXPECT_EQ(comparable_across_ranks(one), comparable_across_ranks(two));
+  EXPECT_EQ(comparable_across_ranks(one), comparable_across_ranks(three));
+}
+
 // study.csv less its cpu_s and wall_s columns (the 7th and 8th here), row by row.
 std::vector<std::string> study_rows_without_timing(const fs::path& csv) {
   std::vector<std::string> rows;
