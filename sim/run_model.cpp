@@ -71,29 +71,23 @@ std::size_t RunModel::steps() const {
   return sph ? sph->steps() : fe->steps();
 }
 
-double RunModel::total_energy() const {
-  if (tie) return tie->energy().total_j;
-  double e = 0.0;
-  if (sph) e += sph->energy().total_j();
-  if (fe) {
-    const auto en = fe->energy();
-    e += en.total_j + en.dissipated_j - en.external_work_j;
+RunModel::EnergyCheck RunModel::energy_check() const {
+  if (tie) {
+    const auto e = tie->energy();
+    return {e.total_j, e.scale_j};
   }
-  return e;
-}
-
-double RunModel::energy_scale() const {
-  if (tie) return tie->energy().scale_j;
-  double e = 0.0;
+  EnergyCheck c;
   if (sph) {
     const auto en = sph->energy();
-    e += en.kinetic_j + en.internal_j;
+    c.total_j += en.total_j();
+    c.scale_j += en.kinetic_j + en.internal_j;
   }
   if (fe) {
     const auto en = fe->energy();
-    e += std::max(en.total_j, std::abs(en.external_work_j));
+    c.total_j += en.total_j + en.dissipated_j - en.external_work_j;
+    c.scale_j += std::max(en.total_j, std::abs(en.external_work_j));
   }
-  return e;
+  return c;
 }
 
 std::vector<std::string> RunModel::effects() const {

@@ -40,8 +40,11 @@ struct RunModel {
   std::vector<std::string> solvers() const;
   std::size_t steps() const;
   // Energy bookkeeping for the drift check: the conserved total and its scale.
-  double total_energy() const;
-  double energy_scale() const;
+  // (Each reads the solvers' energies once: with distributed particles a collective.)
+  struct EnergyCheck {
+    double total_j = 0.0, scale_j = 0.0;
+  };
+  EnergyCheck energy_check() const;
   // Checkpoint of every solver built (and the tie).
   // Every SPH particle current on every rank (sph::Solver::synchronize; a collective).
   // whole: the rates and the models' state too, and every FE node (a checkpoint).

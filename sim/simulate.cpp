@@ -152,14 +152,16 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
   std::size_t taken = 0;
 
   const double control0 = cpu_now();
-  double e0 = model.total_energy();
-  double e_scale0 = model.energy_scale();
+  const auto check0 = model.energy_check();
+  double e0 = check0.total_j;
+  double e_scale0 = check0.scale_j;
   timing.step_control = cpu_now() - control0;
   double max_drift = 0.0;
   auto drift = [&] {
     CpuScope c(timing.step_control);
-    const double scale = std::max(e_scale0, model.energy_scale());
-    return scale > 0.0 ? std::abs(model.total_energy() - e0) / scale : 0.0;
+    const auto check = model.energy_check();
+    const double scale = std::max(e_scale0, check.scale_j);
+    return scale > 0.0 ? std::abs(check.total_j - e0) / scale : 0.0;
   };
 
   Progress progress(scene.name.empty() ? "simulate" : "simulate " + scene.name,
@@ -404,6 +406,9 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
       ex.halo_particles_per_step = comm.sum(static_cast<double>(model.sph->halo_records_sent())) /
                                    static_cast<double>(run_steps);
     ex.seconds_rank0 = traffic.seconds, ex.calls_rank0 = traffic.calls;
+    ex.seconds_by_rank.assign(static_cast<std::size_t>(comm.size()), 0.0);
+    ex.seconds_by_rank[static_cast<std::size_t>(comm.rank())] = traffic.seconds;
+    comm.sum_in_place(ex.seconds_by_rank);  // one non-zero term each: exact
     out.exchange = ex;
   }
   out.cpu_s = prior_cpu + comm.sum(timing.total);

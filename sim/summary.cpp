@@ -22,7 +22,8 @@ nlohmann::json SimulationSummary::to_json() const {
     j["exchange"] = {{"bytes", exchange->bytes},
                      {"bytes_per_step", exchange->bytes_per_step},
                      {"seconds_rank0", exchange->seconds_rank0},
-                     {"calls_rank0", exchange->calls_rank0}};
+                     {"calls_rank0", exchange->calls_rank0},
+                     {"seconds_by_rank", exchange->seconds_by_rank}};
   if (exchange && exchange->halo_particles_per_step)
     j["exchange"]["halo_particles_per_step"] = *exchange->halo_particles_per_step;
   j["cpu"] = cpu;

@@ -74,6 +74,8 @@ struct SimulationSummary {
     double bytes_per_step = 0.0;
     double seconds_rank0 = 0.0;
     std::uint64_t calls_rank0 = 0;
+    // Every rank's wall seconds in them, in rank order: where the waits are (the imbalance).
+    std::vector<double> seconds_by_rank;
     // Distributed SPH particles (sim/sph/halo.hpp): the particle records the ranks sent each
     // other per SPH step, summed over the ranks (the halo and the particles changing rank).
     std::optional<double> halo_particles_per_step;

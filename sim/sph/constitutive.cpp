@@ -28,6 +28,8 @@ Constitutive::Constitutive(const Scene& sc, models::FailureResponse response, in
       models_);
   const std::size_t n = P.size();
   y_hard_.assign(n, 0.0);
+  floor_j_.assign(n, 0.0);
+  floor_n_.assign(n, 0.0);
   failure_.reset(n);
   std::visit(
       [&](const auto& m) {
@@ -57,12 +59,16 @@ void Constitutive::pack_state(std::size_t i, double* out) const {
   out[0] = y_hard_[i];
   out[1] = static_cast<double>(failure_.mode[i]);
   for (std::size_t k = 0; k < 3; ++k) out[2 + k] = failure_.crack_normal[3 * i + k];
+  out[5] = floor_j_[i];
+  out[6] = floor_n_[i];
 }
 
 void Constitutive::unpack_state(std::size_t i, const double* in) {
   y_hard_[i] = in[0];
   failure_.mode[i] = static_cast<models::FailureMode>(static_cast<int>(in[1]));
   for (std::size_t k = 0; k < 3; ++k) failure_.crack_normal[3 * i + k] = in[2 + k];
+  floor_j_[i] = in[5];
+  floor_n_[i] = in[6];
 }
 
 template <class M>
@@ -154,11 +160,7 @@ void Constitutive::finish_with(const M& m, Particles& P, const Rates& R, const D
   constexpr bool kSoft = std::is_same_v<Fail, models::CrackSofteningFailure>;
   constexpr bool kFail = !std::is_same_v<Fail, models::NoFailure> && !kSoft;
   const std::size_t n = P.size(), count = only ? only->size() : n;
-  // The energy the floor adds, per particle, summed below in index order: the same bits on
-  // any thread count.
-  floor_added_.assign(n, 0.0);
-  std::size_t floored = 0;
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(+ : floored)
+#pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t at = 0; at < count; ++at) {
     const std::size_t i = only ? (*only)[at] : at;
     const int mat = P.material[i];
@@ -173,8 +175,8 @@ void Constitutive::finish_with(const M& m, Particles& P, const Rates& R, const D
     const double rho = P.rho[i];
     const auto th = models::floored_state(thermal_[mat], rho, e);
     if (e != e_kicked) {
-      floor_added_[i] = P.mass[i] * (e - e_kicked);
-      ++floored;
+      floor_j_[i] += P.mass[i] * (e - e_kicked);
+      floor_n_[i] += 1.0;
     }
     P.e[i] = e;
     P.temperature[i] = th.T;
@@ -250,16 +252,11 @@ void Constitutive::finish_with(const M& m, Particles& P, const Rates& R, const D
       for (int k = 0; k < 6; ++k) P.s[k][i] = s[k];
     P.p[i] = p;
   }
-  floored_last_ = floored;
-  if (only) return;
-  double floor_j = 0.0;
-  for (double f : floor_added_) floor_j += f;
-  add_floor(floor_j, floored);
 }
 
 void Constitutive::save_state(io::Archive& a) const {
-  a.put("sph/floor_energy_j", floor_energy_j_);
-  a.put("sph/floor_events", static_cast<double>(floor_events_));
+  a.put("sph/floor_j", floor_j_);
+  a.put("sph/floor_events", floor_n_);
   a.put("sph/y_hard", y_hard_);
   std::vector<double> mode(failure_.mode.size());
   for (std::size_t i = 0; i < mode.size(); ++i) mode[i] = static_cast<double>(failure_.mode[i]);
@@ -268,8 +265,12 @@ void Constitutive::save_state(io::Archive& a) const {
 }
 
 void Constitutive::load_state(const io::Archive& a, std::size_t n) {
-  floor_energy_j_ = a.scalar("sph/floor_energy_j");
-  floor_events_ = a.count("sph/floor_events");
+  floor_j_ = a.get("sph/floor_j", n);
+  floor_n_ = a.get("sph/floor_events", n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(floor_j_[i] >= 0.0) || !(floor_n_[i] >= 0.0) || floor_n_[i] != std::floor(floor_n_[i]))
+      throw InputError(a.where,
+                       "'sph/floor_j', 'sph/floor_events': expected counts and energies >= 0");
   if (!y_hard_.empty()) y_hard_ = a.get("sph/y_hard", n);
   if (!failure_.mode.empty()) {
     const auto& mode = a.get("sph/failure_mode", n);

@@ -38,29 +38,22 @@ class Constitutive {
   void stress_rates(const PredictedState& predicted, Rates& rates,
                     const std::vector<std::uint32_t>* only = nullptr) const;
   void finish(Particles& particles, const Rates& rates, const Driven& driven, double half);
-  // The same for the particles of `only` (ascending) alone. The floor's energy is not added to
-  // the total: floor_added(i) holds each one's, and the caller adds their sum in index order over
-  // every rank (add_floor), the bits of a whole finish.
+  // The same for the particles of `only` (ascending) alone.
   void finish(Particles& particles, const Rates& rates, const Driven& driven, double half,
               const std::vector<std::uint32_t>& only);
-  double floor_added(std::size_t i) const { return floor_added_[i]; }
-  std::size_t floored_last() const { return floored_last_; }
-  void add_floor(double energy_j, std::size_t events) {
-    floor_energy_j_ += energy_j;
-    floor_events_ += events;
-  }
+  // Energy the floor of models/thermal.hpp added to particle i (J) and how many of its updates
+  // it raised, since the start. Kept per particle, they travel with it between ranks, and their
+  // totals (Solver::energy) are sums in particle order whoever owns the particles.
+  double floor_j(std::size_t i) const { return floor_j_[i]; }
+  double floor_events(std::size_t i) const { return floor_n_[i]; }
   // The per-particle state the models keep, as kStateWidth values (the records of halo.hpp).
-  static constexpr std::size_t kStateWidth = 5;
+  static constexpr std::size_t kStateWidth = 7;
   void pack_state(std::size_t i, double* out) const;
   void unpack_state(std::size_t i, const double* in);
 
   bool has_strength() const { return sph::has_strength(models_); }
   const AnyModels& models() const { return models_; }
   const models::FailureState& failure() const { return failure_; }
-  // Energy the floor of models/thermal.hpp added (J) and how many particle updates it
-  // raised, since the start.
-  double floor_energy_j() const { return floor_energy_j_; }
-  std::size_t floor_events() const { return floor_events_; }
   // The state the models keep between steps, under "sph/" (Solver::save_state).
   void save_state(io::Archive& a) const;
   void load_state(const io::Archive& a, std::size_t particles);
@@ -75,10 +68,7 @@ class Constitutive {
 
   AnyModels models_;
   std::array<models::ThermalTable, 2> thermal_;
-  double floor_energy_j_ = 0.0;
-  std::vector<double> floor_added_;  // scratch of finish: the floor's energy per particle
-  std::size_t floor_events_ = 0;
-  std::size_t floored_last_ = 0;  // particle updates the floor raised in the last finish
+  std::vector<double> floor_j_, floor_n_;  // per particle (floor_j, floor_events)
   models::ArtificialStress artificial_stress_;
   bool crack_response_ = false;
   int threads_ = 1;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 
 namespace hvi::sim::sph {
 namespace {
@@ -34,27 +35,40 @@ struct Record {
     }
     width = 1 + fields.size() + (models ? Constitutive::kStateWidth : 0) + (L ? 9 : 0);
   }
-  // Particle i's record at q (width values).
-  void pack(std::size_t i, const Constitutive& m, double* q) const {
-    *q++ = static_cast<double>(i);
-    for (const auto* f : fields) *q++ = (*f)[i];
-    if (models) m.pack_state(i, q), q += Constitutive::kStateWidth;
+  // The records of particles `ids` at out (width values each), written one array at a time:
+  // a particle at a time, its 40 arrays are read at once, more streams than the prefetchers
+  // follow, and the copy waits on memory.
+  void pack_all(std::span<const std::uint32_t> ids, const Constitutive& m, double* out) const {
+    const std::size_t n = ids.size();
+    for (std::size_t k = 0; k < n; ++k) out[k * width] = static_cast<double>(ids[k]);
+    std::size_t at = 1;
+    for (const auto* f : fields) {
+      const double* from = f->data();
+      for (std::size_t k = 0; k < n; ++k) out[k * width + at] = from[ids[k]];
+      ++at;
+    }
+    if (models)
+      for (std::size_t k = 0; k < n; ++k) m.pack_state(ids[k], out + k * width + at);
+    if (models) at += Constitutive::kStateWidth;
     if (L)
-      for (std::size_t c = 0; c < 9; ++c) *q++ = (*L)[9 * i + c];
+      for (std::size_t k = 0; k < n; ++k)
+        for (std::size_t c = 0; c < 9; ++c) out[k * width + at + c] = (*L)[9 * ids[k] + c];
   }
-  void append(std::size_t i, const Constitutive& m, std::vector<double>& out) const {
-    const std::size_t at = out.size();
-    out.resize(at + width);
-    pack(i, m, out.data() + at);
-  }
-  // The record at `q`; returns its particle.
-  std::size_t unpack(const double* q, Constitutive& m) const {
-    const auto i = static_cast<std::size_t>(*q++);
-    for (auto* f : fields) (*f)[i] = *q++;
-    if (models) m.unpack_state(i, q), q += Constitutive::kStateWidth;
+  // The `records` records at `in`, the same way.
+  void unpack_all(const double* in, std::size_t records, Constitutive& m) const {
+    auto id = [&](std::size_t k) { return static_cast<std::size_t>(in[k * width]); };
+    std::size_t at = 1;
+    for (auto* f : fields) {
+      double* to = f->data();
+      for (std::size_t k = 0; k < records; ++k) to[id(k)] = in[k * width + at];
+      ++at;
+    }
+    if (models)
+      for (std::size_t k = 0; k < records; ++k) m.unpack_state(id(k), in + k * width + at);
+    if (models) at += Constitutive::kStateWidth;
     if (L)
-      for (std::size_t c = 0; c < 9; ++c) (*L)[9 * i + c] = *q++;
-    return i;
+      for (std::size_t k = 0; k < records; ++k)
+        for (std::size_t c = 0; c < 9; ++c) (*L)[9 * id(k) + c] = in[k * width + at + c];
   }
 };
 
@@ -247,11 +261,11 @@ std::optional<CellFrame> Halo::exchange(Particles& P, Rates& R, Constitutive& mo
   const Record rec(P, R, Content::step);
   std::vector<std::uint8_t> keep(n, 0);
   for (const std::uint32_t i : owned_)
-    if (for_readers(P, i, [&](std::size_t r) { rec.append(i, models, send_[r]); })) keep[i] = 1;
-  send_records();
+    if (for_readers(P, i, [&](std::size_t r) { send_[r].push_back(i); })) keep[i] = 1;
+  send_records(rec, models);
   sent_total_ += out_.size() / rec.width;
   for (std::size_t q = 0; q + rec.width <= in_.size(); q += rec.width)
-    keep[rec.unpack(in_.data() + q, models)] = 1;
+    keep[static_cast<std::size_t>(in_[q])] = 1;
   // 4. What this rank knows and owns now.
   known_flag_.swap(keep);
   known_.clear();
@@ -265,25 +279,28 @@ std::optional<CellFrame> Halo::exchange(Particles& P, Rates& R, Constitutive& mo
   return frame_;
 }
 
-void Halo::send_records() {
+template <class R>
+void Halo::send_records(const R& rec, Constitutive& models) {
   const auto ranks = static_cast<std::size_t>(comm_.size());
-  out_.clear();
   out_counts_.assign(ranks, 0);
+  std::size_t total = 0;
+  for (std::size_t r = 0; r < ranks; ++r) total += out_counts_[r] = send_[r].size() * rec.width;
+  out_.resize(total);
+  double* at = out_.data();
   for (std::size_t r = 0; r < ranks; ++r) {
-    out_.insert(out_.end(), send_[r].begin(), send_[r].end());
-    out_counts_[r] = send_[r].size();
+    rec.pack_all(send_[r], models, at);
+    at += out_counts_[r];
   }
   comm_.alltoallv(out_, out_counts_, in_, in_counts_);
+  rec.unpack_all(in_.data(), in_.size() / rec.width, models);
 }
 
 void Halo::refresh(Particles& P, Rates& R, Constitutive& models) {
   for (auto& s : send_) s.clear();
   const Record rec(P, R, Content::particles);
   for (const std::uint32_t i : owned_)
-    for_readers(P, i, [&](std::size_t r) { rec.append(i, models, send_[r]); });
-  send_records();
-  for (std::size_t q = 0; q + rec.width <= in_.size(); q += rec.width)
-    rec.unpack(in_.data() + q, models);
+    for_readers(P, i, [&](std::size_t r) { send_[r].push_back(i); });
+  send_records(rec, models);
 }
 
 void Halo::share(std::span<const double> mine, std::vector<double>& all) {
@@ -301,13 +318,17 @@ void Halo::share(std::span<const double> mine, std::vector<double>& all) {
 void Halo::synchronize(Particles& P, Rates& R, Constitutive& models, Content content) {
   const Record rec(P, R, content);
   out_.resize(owned_.size() * rec.width);
+  constexpr std::size_t kChunk = 4096;
+  const std::size_t mine = owned_.size();
 #pragma omp parallel for num_threads(threads_) schedule(static)
-  for (std::size_t k = 0; k < owned_.size(); ++k)
-    rec.pack(owned_[k], models, out_.data() + k * rec.width);
+  for (std::size_t k0 = 0; k0 < mine; k0 += kChunk)
+    rec.pack_all(std::span(owned_).subspan(k0, std::min(kChunk, mine - k0)), models,
+                 out_.data() + k0 * rec.width);
   share(out_, in_);
   const std::size_t records = in_.size() / rec.width;
 #pragma omp parallel for num_threads(threads_) schedule(static)
-  for (std::size_t k = 0; k < records; ++k) rec.unpack(in_.data() + k * rec.width, models);
+  for (std::size_t k0 = 0; k0 < records; k0 += kChunk)
+    rec.unpack_all(in_.data() + k0 * rec.width, std::min(kChunk, records - k0), models);
 }
 
 std::string agreed_message(const par::Comm& comm, bool mine_is_first, const std::string& mine) {

@@ -97,8 +97,10 @@ class Halo {
   // Keeps the last slabs (in this step's frame) unless the costliest rank's share of `cost`
   // passes the mean by more than kImbalanceBound; returns whether it kept them.
   bool keep_slabs(const std::vector<double>& cost);
-  // send_[r] to rank r, for every r; what the others sent this rank lands in in_.
-  void send_records();
+  // The records (rec: the Record of halo.cpp) of the particles send_[r] to rank r, for every r;
+  // what the others sent this rank lands in in_ and is unpacked.
+  template <class R>
+  void send_records(const R& rec, Constitutive& models);
 
   par::Comm comm_;
   double reach_ = 0.0;  // 2h: the ghosts' reach
@@ -113,7 +115,7 @@ class Halo {
   std::vector<std::uint32_t> owned_, known_;
   std::vector<std::uint8_t> known_flag_;
   // Buffers kept from step to step: a fresh one of megabytes costs its page faults every time.
-  std::vector<std::vector<double>> send_;
+  std::vector<std::vector<std::uint32_t>> send_;  // the particles for each rank
   std::vector<double> out_, in_;
   std::vector<std::size_t> out_counts_, in_counts_;
   std::size_t sent_total_ = 0;

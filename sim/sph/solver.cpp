@@ -13,6 +13,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -212,8 +213,8 @@ class Solver::Impl {
   }
 
   // The step of distributed particles: the owned ones are kicked and drifted, exchanged
-  // (halo.hpp), evaluated and finished; then one reduction agrees on the time step, on a
-  // failure and on whether the energy floor acted.
+  // (halo.hpp), evaluated and finished; then one reduction agrees on the time step and on a
+  // failure.
   void advance_distributed(double dt) {
     const auto t0 = std::chrono::steady_clock::now();
     const double comm0 = comm.traffic().seconds;
@@ -235,8 +236,7 @@ class Solver::Impl {
     busy_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
              (comm.traffic().seconds - comm0);
     constexpr double none = -std::numeric_limits<double>::infinity();
-    double agreed[3] = {smax, bad ? -static_cast<double>(*bad) : none,
-                        constitutive.floored_last() > 0 ? 1.0 : 0.0};
+    double agreed[2] = {smax, bad ? -static_cast<double>(*bad) : none};
     comm.max_in_place(agreed);
     if (agreed[1] > none) {
       const auto first = static_cast<std::size_t>(-agreed[1]);
@@ -244,7 +244,6 @@ class Solver::Impl {
       const std::string mine = mine_is_first ? detail::unusable_message(P, nsteps + 1, first) : "";
       throw NumericalError(agreed_message(comm, mine_is_first, mine));
     }
-    if (agreed[2] > 0.0) add_floor_of_all_ranks();
     set_stable_dt(agreed[0]);
     fresh = fresh_all = false;
   }
@@ -261,23 +260,6 @@ class Solver::Impl {
       const auto i = static_cast<std::size_t>(shared[q]);
       rates.ax[i] = shared[q + 1], rates.ay[i] = shared[q + 2], rates.az[i] = shared[q + 3];
     }
-  }
-
-  // The floor's energy of this step over every rank, summed in particle order as one rank
-  // sums it (constitutive.hpp): the particles it raised are few.
-  void add_floor_of_all_ranks() {
-    shared_mine.clear();
-    for (const std::uint32_t i : halo->owned())
-      if (constitutive.floor_added(i) != 0.0)
-        shared_mine.insert(shared_mine.end(), {double(i), constitutive.floor_added(i)});
-    halo->share(shared_mine, shared);
-    std::vector<std::pair<double, double>> all;
-    for (std::size_t q = 0; q + 2 <= shared.size(); q += 2)
-      all.emplace_back(shared[q], shared[q + 1]);
-    std::sort(all.begin(), all.end());
-    double sum = 0.0;
-    for (const auto& [i, e] : all) sum += e;
-    constitutive.add_floor(sum, all.size());
   }
 
   // A particle left the cell list's reach: the one farthest (L1) from the origin, as one rank
@@ -313,42 +295,51 @@ class Solver::Impl {
     fresh_all = whole;
   }
 
-  // Particle i's kinetic and internal energy at energy_terms[2i], [2i + 1], for the particles
-  // `only` names (or all): one loop for the one-rank and the distributed sums, so that both add
-  // the same rounded terms.
+  // Particle i's kinetic and internal energy, its floor energy and floor events at
+  // energy_terms[kTerms i + 0..3], for the particles `only` names (or all): one loop for the
+  // one-rank and the distributed sums, so that both add the same rounded terms.
+  static constexpr std::size_t kTerms = 4;
   void fill_energy_terms(const std::vector<std::uint32_t>* only) {
-    energy_terms.resize(2 * P.size());
+    energy_terms.resize(kTerms * P.size());
     for_particles(only, [&](std::size_t i) {
-      energy_terms[2 * i] =
-          0.5 * P.mass[i] * (P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i] + P.vz[i] * P.vz[i]);
-      energy_terms[2 * i + 1] = P.mass[i] * P.e[i];
+      double* term = energy_terms.data() + kTerms * i;
+      term[0] = 0.5 * P.mass[i] * (P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i] + P.vz[i] * P.vz[i]);
+      term[1] = P.mass[i] * P.e[i];
+      term[2] = constitutive.floor_j(i);
+      term[3] = constitutive.floor_events(i);
     });
   }
 
+  // With distributed particles the terms always come from their owners: a synchronize() of
+  // the particles' state alone leaves the others' floor accounts (models' state) stale here.
   EnergyBudget energy_sums() {
-    if (!halo || fresh) {
+    if (!halo) {
       fill_energy_terms(nullptr);
     } else {
       fill_energy_terms(&halo->owned());
       shared_mine.clear();
-      for (const std::uint32_t i : halo->owned())
-        shared_mine.insert(shared_mine.end(),
-                           {double(i), energy_terms[2 * i], energy_terms[2 * i + 1]});
-      halo->share(shared_mine, shared);
-      for (std::size_t q = 0; q + 3 <= shared.size(); q += 3) {
-        const auto i = static_cast<std::size_t>(shared[q]);
-        energy_terms[2 * i] = shared[q + 1], energy_terms[2 * i + 1] = shared[q + 2];
+      for (const std::uint32_t i : halo->owned()) {
+        const double* term = energy_terms.data() + kTerms * i;
+        shared_mine.push_back(double(i));
+        shared_mine.insert(shared_mine.end(), term, term + kTerms);
       }
+      halo->share(shared_mine, shared);
+      for (std::size_t q = 0; q + kTerms + 1 <= shared.size(); q += kTerms + 1)
+        std::copy_n(shared.data() + q + 1, kTerms,
+                    energy_terms.data() + kTerms * static_cast<std::size_t>(shared[q]));
     }
     EnergyBudget b;
+    double events = 0.0;  // a sum of integers below 2^53: exact
     for (std::size_t i = 0; i < P.size(); ++i) {
-      b.kinetic_j += energy_terms[2 * i];
-      if (!driven.flag[i]) b.kinetic_free_j += energy_terms[2 * i];
-      b.internal_j += energy_terms[2 * i + 1];
+      const double* term = energy_terms.data() + kTerms * i;
+      b.kinetic_j += term[0];
+      if (!driven.flag[i]) b.kinetic_free_j += term[0];
+      b.internal_j += term[1];
+      b.floor_j += term[2];
+      events += term[3];
     }
     b.boundary_work_j = boundary_work;
-    b.floor_j = constitutive.floor_energy_j();
-    b.floor_events = constitutive.floor_events();
+    b.floor_events = static_cast<std::size_t>(events);
     return b;
   }
 
@@ -591,9 +582,6 @@ std::vector<PointSample> Solver::sample(std::span<const SamplePoint> points) {
 }
 
 // What the units run, in summary.json's words (solver.hpp).
-double Solver::energy_floor_j() const {
-  return impl_->constitutive.floor_energy_j();
-}
 
 std::vector<std::string> Solver::effects() const {
   const Scene& sc = impl_->scene;

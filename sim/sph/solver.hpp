@@ -171,8 +171,6 @@ class Solver {
   // The sums over the particles, in particle order on any rank count (with distributed
   // particles a collective: each rank's terms for its own particles go to every rank).
   EnergyBudget energy() const;
-  // EnergyBudget::floor_j alone, without the sums over the particles.
-  double energy_floor_j() const;
   PointSample sample(double x, double y, double z) const;
   // sample() at each point, in their order. With distributed particles a collective (the same
   // points on every rank): the rank whose slab holds a point (a followed particle's owner)

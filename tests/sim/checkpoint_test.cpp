@@ -178,6 +178,18 @@ TEST_F(Checkpoint, AnotherSceneACorruptFileOrTooShortARunIsBadInput) {
   } catch (const hvi::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("'sph/x'"), std::string::npos) << e.what();
   }
+  // A particle's energy-floor account that no run can have: a negative or fractional count.
+  for (const double count : {-1.0, 0.5}) {
+    auto bad = hvi::io::read_archive_h5(ckpt);
+    bad.values["sph/floor_events"][0] = count;
+    hvi::io::write_archive_h5(base_ / "floor.h5", bad);
+    try {
+      run(scene, base_ / "b", 0, base_ / "floor.h5");
+      FAIL() << "restarted a checkpoint with a floor count of " << count;
+    } catch (const hvi::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("'sph/floor_events'"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(CheckpointArchive, RoundTripsValuesAndTextsExactly) {
