@@ -133,7 +133,10 @@ GaugeSampler::GaugeSampler(const Scene& s, RunModel& m) : scene_(s) {
       slot.source = Source::sph;
     } else if (m.fe) {
       slot.fe_cells = m.fe->find_probe(p.x_m, slot.at.y, slot.at.z);
-      if (slot.fe_cells.covered()) slot.source = Source::fe, m.fe->watch(slot.fe_cells);
+      if (slot.fe_cells.covered()) {
+        slot.source = Source::fe;
+        m.fe->watch(slot.fe_cells);
+      }
     }
     probes_.push_back(slot);
   }
@@ -152,7 +155,8 @@ GaugeSampler::GaugeSampler(const Scene& s, RunModel& m) : scene_(s) {
         slot.top = std::move(top.handle);
         slot.bottom = std::move(bottom.handle);
         slot.source = Source::fe;
-        m.fe->watch(slot.top), m.fe->watch(slot.bottom);
+        m.fe->watch(slot.top);
+        m.fe->watch(slot.bottom);
       }
     }
     sensors_.push_back(slot);

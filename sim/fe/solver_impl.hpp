@@ -52,6 +52,7 @@ struct Solver::Impl {
   std::vector<std::size_t> watched;
   std::vector<unsigned char> is_watched;   // per node (distributed only)
   std::vector<std::size_t> watched_order;  // the watched nodes grouped by owner rank
+  std::vector<std::size_t> watched_first;  // rank r's in watched_order: [first[r], first[r + 1])
   std::vector<std::size_t> share_counts;   // values each rank sends at a step
   bool share_plan_stale = true;
   bool fields_current = true;  // every node current on this rank
@@ -100,6 +101,9 @@ struct Solver::Impl {
   // Rows of nodes [j0, j1] of field f as one span per component and i: pack (to_buffer) or
   // unpack; returns the end of the span in buffer.
   double* copy_rows(std::vector<double> (&f)[3], int j0, int j1, double* buffer, bool to_buffer);
+  void pass_boundary_rows(std::vector<double> (&f)[3], bool out_lower, bool out_upper, int tag);
+  bool owns_lower_row() const;  // the rows this rank shares with the ranks below and above
+  bool owns_upper_row() const;
   void exchange_boundary_rows();  // after colour 0: the partial sums of the shared rows
   int owned_row_first(std::size_t rank) const;
   int owned_row_last(std::size_t rank) const;  // inclusive

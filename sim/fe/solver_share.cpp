@@ -37,42 +37,20 @@ void Solver::Impl::plan_sharing() {
   for (const std::size_t n : watched)
     by_rank[static_cast<std::size_t>(row_owner(row_of(g, n)))].push_back(n);
   watched_order.clear();
+  watched_first.assign(ranks + 1, 0);
   share_counts.assign(ranks, 0);
   for (std::size_t r = 0; r < ranks; ++r) {
     share_counts[r] = 3 * owned_lines(r) + 6 * by_rank[r].size();
     watched_order.insert(watched_order.end(), by_rank[r].begin(), by_rank[r].end());
+    watched_first[r + 1] = watched_order.size();
   }
   share_plan_stale = false;
 }
 
-// The row b = columns[r] between rank r - 1 and rank r is owned by one of them
-// (owned_row_first); the owner sends its new displacements to the other. Sends first, then
-// receives: each row goes one way, so no two ranks wait on each other's sends.
+// The owner of each shared row sends its new displacements to the rank beside, whose elements
+// read them.
 void Solver::Impl::exchange_boundary_displacements() {
-  const int me = opt.comm.rank(), ranks = opt.comm.size();
-  const auto lower = static_cast<int>(columns[static_cast<std::size_t>(me)]);
-  const auto upper = static_cast<int>(columns[static_cast<std::size_t>(me) + 1]);
-  const bool has_lower = me > 0, has_upper = me + 1 < ranks;
-  const bool own_lower = has_lower && owned_row_first(static_cast<std::size_t>(me)) == lower;
-  const bool own_upper = has_upper && owned_row_last(static_cast<std::size_t>(me)) == upper;
-  row_buffer.resize(3 * static_cast<std::size_t>(g.nx + 1) * (g.nz + 1));
-  constexpr int kTag = 7002;
-  if (own_lower) {
-    copy_rows(u, lower, lower, row_buffer.data(), true);
-    opt.comm.send(me - 1, row_buffer, kTag);
-  }
-  if (own_upper) {
-    copy_rows(u, upper, upper, row_buffer.data(), true);
-    opt.comm.send(me + 1, row_buffer, kTag);
-  }
-  if (has_lower && !own_lower) {
-    opt.comm.receive(me - 1, row_buffer, kTag);
-    copy_rows(u, lower, lower, row_buffer.data(), false);
-  }
-  if (has_upper && !own_upper) {
-    opt.comm.receive(me + 1, row_buffer, kTag);
-    copy_rows(u, upper, upper, row_buffer.data(), false);
-  }
+  pass_boundary_rows(u, owns_lower_row(), owns_upper_row(), 7002);
 }
 
 // One allgatherv a step: each rank's line sums (its rows, i-major) and its watched nodes'
@@ -95,15 +73,11 @@ void Solver::Impl::share_after_update() {
     }
     return buffer;
   };
-  std::vector<std::size_t> first(ranks + 1, 0);
   std::size_t total = 0;
-  for (std::size_t r = 0; r < ranks; ++r) {
-    first[r + 1] = first[r] + (share_counts[r] - 3 * owned_lines(r)) / 6;
-    total += share_counts[r];
-  }
+  for (const std::size_t c : share_counts) total += c;
   mine.resize(share_counts[me]);
   double* out = lines_of(me, mine.data(), true);
-  for (std::size_t q = first[me]; q < first[me + 1]; ++q) {
+  for (std::size_t q = watched_first[me]; q < watched_first[me + 1]; ++q) {
     const std::size_t n = watched_order[q];
     for (int d = 0; d < 3; ++d) *out++ = u[d][n];
     for (int d = 0; d < 3; ++d) *out++ = v[d][n];
@@ -117,7 +91,7 @@ void Solver::Impl::share_after_update() {
       continue;
     }
     in = lines_of(r, in, false);
-    for (std::size_t q = first[r]; q < first[r + 1]; ++q) {
+    for (std::size_t q = watched_first[r]; q < watched_first[r + 1]; ++q) {
       const std::size_t n = watched_order[q];
       for (int d = 0; d < 3; ++d) u[d][n] = *in++;
       for (int d = 0; d < 3; ++d) v[d][n] = *in++;

@@ -105,32 +105,47 @@ double* Solver::Impl::copy_rows(std::vector<double> (&f)[3], int j0, int j1, dou
   return buffer;
 }
 
-// The row b between rank r - 1 (column b - 1) and rank r (column b): the rank whose column
-// there is of colour 0 sends its partial sums, the other receives them and owns the row.
-void Solver::Impl::exchange_boundary_rows() {
+// The rows columns[me] and columns[me + 1] this rank shares with the ranks beside it: each
+// goes one way, out to the rank beside where out_lower / out_upper, else in from it. Sends
+// first, then receives: no two ranks wait on each other's sends.
+void Solver::Impl::pass_boundary_rows(std::vector<double> (&f)[3], bool out_lower, bool out_upper,
+                                      int tag) {
   const int me = opt.comm.rank(), ranks = opt.comm.size();
-  row_buffer.resize(3 * static_cast<std::size_t>(g.nx + 1) * (g.nz + 1));
   const int lower = static_cast<int>(columns[static_cast<std::size_t>(me)]);
   const int upper = static_cast<int>(columns[static_cast<std::size_t>(me) + 1]);
-  constexpr int kTag = 7001;
-  // Sends first, then receives: each shared row goes one way only, so no two ranks wait on
-  // each other's sends.
-  if (me > 0 && (lower & 1) == 0) {
-    copy_rows(a, lower, lower, row_buffer.data(), true);
-    opt.comm.send(me - 1, row_buffer, kTag);
+  const bool has_lower = me > 0, has_upper = me + 1 < ranks;
+  row_buffer.resize(3 * static_cast<std::size_t>(g.nx + 1) * (g.nz + 1));
+  if (has_lower && out_lower) {
+    copy_rows(f, lower, lower, row_buffer.data(), true);
+    opt.comm.send(me - 1, row_buffer, tag);
   }
-  if (me + 1 < ranks && ((upper - 1) & 1) == 0) {
-    copy_rows(a, upper, upper, row_buffer.data(), true);
-    opt.comm.send(me + 1, row_buffer, kTag);
+  if (has_upper && out_upper) {
+    copy_rows(f, upper, upper, row_buffer.data(), true);
+    opt.comm.send(me + 1, row_buffer, tag);
   }
-  if (me > 0 && (lower & 1) == 1) {
-    opt.comm.receive(me - 1, row_buffer, kTag);
-    copy_rows(a, lower, lower, row_buffer.data(), false);
+  if (has_lower && !out_lower) {
+    opt.comm.receive(me - 1, row_buffer, tag);
+    copy_rows(f, lower, lower, row_buffer.data(), false);
   }
-  if (me + 1 < ranks && ((upper - 1) & 1) == 1) {
-    opt.comm.receive(me + 1, row_buffer, kTag);
-    copy_rows(a, upper, upper, row_buffer.data(), false);
+  if (has_upper && !out_upper) {
+    opt.comm.receive(me + 1, row_buffer, tag);
+    copy_rows(f, upper, upper, row_buffer.data(), false);
   }
+}
+
+bool Solver::Impl::owns_lower_row() const {
+  const auto me = static_cast<std::size_t>(opt.comm.rank());
+  return owned_row_first(me) == static_cast<int>(columns[me]);
+}
+bool Solver::Impl::owns_upper_row() const {
+  const auto me = static_cast<std::size_t>(opt.comm.rank());
+  return owned_row_last(me) == static_cast<int>(columns[me + 1]);
+}
+
+// A shared row's colour-0 rank (the one that does not own it) sends its partial sums; the owner
+// adds its colour-1 contributions to them.
+void Solver::Impl::exchange_boundary_rows() {
+  pass_boundary_rows(a, !owns_lower_row(), !owns_upper_row(), 7001);
 }
 
 // Rank r owns its rows [columns[r], columns[r + 1]], less a shared row the rank beside it owns.

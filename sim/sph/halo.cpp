@@ -47,9 +47,10 @@ struct Record {
       for (std::size_t k = 0; k < n; ++k) out[k * width + at] = from[ids[k]];
       ++at;
     }
-    if (models)
+    if (models) {
       for (std::size_t k = 0; k < n; ++k) m.pack_state(ids[k], out + k * width + at);
-    if (models) at += Constitutive::kStateWidth;
+      at += Constitutive::kStateWidth;
+    }
     if (L)
       for (std::size_t k = 0; k < n; ++k)
         for (std::size_t c = 0; c < 9; ++c) out[k * width + at + c] = (*L)[9 * ids[k] + c];
@@ -63,9 +64,10 @@ struct Record {
       for (std::size_t k = 0; k < records; ++k) to[id(k)] = in[k * width + at];
       ++at;
     }
-    if (models)
+    if (models) {
       for (std::size_t k = 0; k < records; ++k) m.unpack_state(id(k), in + k * width + at);
-    if (models) at += Constitutive::kStateWidth;
+      at += Constitutive::kStateWidth;
+    }
     if (L)
       for (std::size_t k = 0; k < records; ++k)
         for (std::size_t c = 0; c < 9; ++c) (*L)[9 * id(k) + c] = in[k * width + at + c];
