@@ -405,6 +405,10 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
     if (model.sph && model.sph->distributed() && run_steps > 0)
       ex.halo_particles_per_step = comm.sum(static_cast<double>(model.sph->halo_records_sent())) /
                                    static_cast<double>(run_steps);
+    if (model.sph && model.sph->distributed()) {
+      ex.sph_tiles_m = model.sph->halo_tiles_m();
+      ex.sph_recuts = static_cast<double>(model.sph->halo_recuts());
+    }
     ex.seconds_rank0 = traffic.seconds, ex.calls_rank0 = traffic.calls;
     ex.seconds_by_rank.assign(static_cast<std::size_t>(comm.size()), 0.0);
     ex.seconds_by_rank[static_cast<std::size_t>(comm.rank())] = traffic.seconds;

@@ -26,6 +26,9 @@ nlohmann::json SimulationSummary::to_json() const {
                      {"seconds_by_rank", exchange->seconds_by_rank}};
   if (exchange && exchange->halo_particles_per_step)
     j["exchange"]["halo_particles_per_step"] = *exchange->halo_particles_per_step;
+  if (exchange && !exchange->sph_tiles_m.empty())
+    j["exchange"]["sph_tiles_m"] = exchange->sph_tiles_m;
+  if (exchange && exchange->sph_recuts) j["exchange"]["sph_recuts"] = *exchange->sph_recuts;
   j["cpu"] = cpu;
   if (!sph_simd.empty()) j["sph_simd"] = sph_simd;
   auto opt = [](const std::optional<double>& v) {

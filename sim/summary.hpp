@@ -7,6 +7,7 @@
 //
 // Contract: to_json() gives the keys of summary.json in their order; keys are
 // added, never renamed (docs/DESIGN.md). The histories are not in the JSON.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -79,6 +80,10 @@ struct SimulationSummary {
     // Distributed SPH particles (sim/sph/halo.hpp): the particle records the ranks sent each
     // other per SPH step, summed over the ranks (the halo and the particles changing rank).
     std::optional<double> halo_particles_per_step;
+    // And each rank's tile at the end ({y0, y1, z0, z1} in m) and how often the steps re-cut
+    // the tiles.
+    std::vector<std::array<double, 4>> sph_tiles_m;
+    std::optional<double> sph_recuts;
   };
   std::optional<Exchange> exchange;
   std::string cpu;       // the machine (core/machine.hpp): CPU times compare on the same one

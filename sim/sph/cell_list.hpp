@@ -63,6 +63,10 @@ struct CellFrame {
   std::uint64_t ncx = 1, ncy = 1, ncz = 1;
   // false: the box exceeds 2^20 cells along an axis (a particle escaped).
   static std::optional<CellFrame> of(const CellBox& box, double h);
+  // The column of a point inside the box, as CellList::build sorts it.
+  std::uint64_t cell_y(double y) const {
+    return std::min(static_cast<std::uint64_t>((y - by) / cs), ncy - 1);
+  }
   std::uint64_t cell_z(double z) const {
     return std::min(static_cast<std::uint64_t>((z - bz) / cs), ncz - 1);
   }

@@ -9,7 +9,7 @@
 namespace hvi::sim::sph {
 namespace {
 
-// The slabs are re-cut when the costliest rank's share exceeds the mean by this much.
+// The tiles are cut anew when the costliest rank's share exceeds the mean by this much.
 constexpr double kImbalanceBound = 0.05;
 
 // The per-particle arrays of a record, in its order: the state, then (the step's exchange) the
@@ -111,27 +111,55 @@ Halo::Halo(const par::Comm& comm, std::size_t particles, double h, const Mirrors
   owned_count_.assign(ranks, 0.0);
   known_flag_.assign(particles, 1);
   send_.resize(ranks);
+  // The tree's shape depends on the rank count alone: breadth first, a node's ranks halved.
+  nodes_.push_back(Node{0, ranks, 0, 0, 0, 0, 0.0, 0, {}});
+  leaf_.assign(ranks, 0);
+  for (std::size_t k = 0; k < nodes_.size(); ++k) {
+    const Node n = nodes_[k];
+    if (n.ranks == 1) {
+      leaf_[n.first_rank] = k;
+      depth_ = std::max(depth_, n.depth);
+      continue;
+    }
+    const std::size_t m = n.ranks / 2;
+    nodes_[k].lower = nodes_.size();
+    nodes_.push_back(Node{n.first_rank, m, n.depth + 1, 0, 0, 0, 0.0, 0, {}});
+    nodes_[k].upper = nodes_.size();
+    nodes_.push_back(Node{n.first_rank + m, n.ranks - m, n.depth + 1, 0, 0, 0, 0.0, 0, {}});
+  }
+  tiles_.assign(ranks, Tile{});
 }
 
-int Halo::columns(const Particles& P, std::size_t i, std::uint64_t* out) const {
+int Halo::columns(const MirrorAxis& axis, double u, double origin, std::uint64_t n,
+                  std::uint64_t* out) const {
   AxisImage img[16];
-  const int nz = axis_images(mirrors_.z, P.z[i], reach_, img);
-  for (int a = 0; a < nz; ++a) out[a] = frame_.cell_z(img[a].sign * P.z[i] + img[a].offset);
-  return nz;
+  const int count = axis_images(axis, u, reach_, img);
+  for (int a = 0; a < count; ++a)
+    out[a] = std::min(
+        static_cast<std::uint64_t>((img[a].sign * u + img[a].offset - origin) / frame_.cs), n - 1);
+  return count;
 }
 
 template <class F>
 bool Halo::for_readers(const Particles& P, std::size_t i, F&& to) const {
   const auto ranks = static_cast<std::size_t>(comm_.size());
   const auto me = static_cast<std::size_t>(comm_.rank());
-  std::uint64_t col[16];
-  const int nc = columns(P, i, col);
+  std::uint64_t ycol[16], zcol[16];
+  const int ny = columns(mirrors_.y, P.y[i], frame_.by, frame_.ncy, ycol);
+  const int nz = columns(mirrors_.z, P.z[i], frame_.bz, frame_.ncz, zcol);
+  const std::uint64_t d = halo_columns_;
+  auto any_in = [](const std::uint64_t* c, int nc, std::uint64_t lo, std::uint64_t hi) {
+    for (int a = 0; a < nc; ++a)
+      if (c[a] >= lo && c[a] < hi) return true;
+    return false;
+  };
   bool mine = false;
   for (std::size_t r = 0; r < ranks; ++r) {
-    const std::uint64_t lo = bounds_[r] > halo_columns_ ? bounds_[r] - halo_columns_ : 0;
-    const std::uint64_t hi = bounds_[r + 1] + halo_columns_;
-    bool reads = false;
-    for (int a = 0; a < nc && !reads; ++a) reads = col[a] >= lo && col[a] < hi;
+    const Tile& t = tiles_[r];
+    // The images are every pair of a y and a z image: one of them lies in the widened tile
+    // when some y image and some z image lie in its two ranges.
+    const bool reads = any_in(ycol, ny, t.y0 > d ? t.y0 - d : 0, t.y1 + d) &&
+                       any_in(zcol, nz, t.z0 > d ? t.z0 - d : 0, t.z1 + d);
     if (!reads) continue;
     if (r == me)
       mine = true;
@@ -141,55 +169,104 @@ bool Halo::for_readers(const Particles& P, std::size_t i, F&& to) const {
   return mine;
 }
 
+std::array<double, 4> Halo::tile_m(std::size_t r) const {
+  const Tile& t = tiles_[r];
+  auto y = [&](std::uint64_t c) { return frame_.by + static_cast<double>(c) * frame_.cs; };
+  auto z = [&](std::uint64_t c) { return frame_.bz + static_cast<double>(c) * frame_.cs; };
+  return {y(t.y0), y(t.y1), z(t.z0), z(t.z1)};
+}
+
 bool Halo::owns(std::size_t i) const {
   return std::binary_search(owned_.begin(), owned_.end(), static_cast<std::uint32_t>(i));
 }
 
-std::size_t Halo::slab_of(double z) const {
-  const double c = std::floor((z - frame_.bz) / frame_.cs);
-  const std::uint64_t col =
-      !(c > 0.0) ? 0 : std::min(frame_.ncz - 1, static_cast<std::uint64_t>(std::min(c, 1e18)));
-  const auto at = std::upper_bound(bounds_.begin() + 1, bounds_.end() - 1, col);
-  return static_cast<std::size_t>(at - (bounds_.begin() + 1));
+std::size_t Halo::tile_of(double y, double z) const {
+  auto column = [&](double u, double origin, std::uint64_t n) {
+    const double c = std::floor((u - origin) / frame_.cs);
+    return !(c > 0.0) ? std::uint64_t{0}
+                      : std::min(n - 1, static_cast<std::uint64_t>(std::min(c, 1e18)));
+  };
+  return nodes_[node_of(column(y, frame_.by, frame_.ncy), column(z, frame_.bz, frame_.ncz), depth_)]
+      .first_rank;
 }
 
-std::pair<std::uint64_t, std::uint64_t> Halo::own_keys() const {
-  const auto me = static_cast<std::size_t>(comm_.rank());
-  const std::uint64_t plane = frame_.ncx * frame_.ncy;
-  return {bounds_[me] * plane, bounds_[me + 1] * plane};
-}
-
-void Halo::split(const std::vector<double>& cost) {
-  const auto ranks = static_cast<std::size_t>(comm_.size());
-  const std::vector<double> shares(ranks, 1.0 / static_cast<double>(ranks));
-  bounds_ = par::split_by_shares(cost, shares);
-  slab_z_.resize(ranks);
-  for (std::size_t r = 0; r < ranks; ++r)
-    slab_z_[r] = frame_.bz + static_cast<double>(bounds_[r]) * frame_.cs;
-}
-
-bool Halo::keep_slabs(const std::vector<double>& cost) {
-  const auto ranks = static_cast<std::size_t>(comm_.size());
-  if (slab_z_.size() != ranks) return false;
-  // The last slabs' bounds in this step's columns (the frame's origin moves with the box).
-  const std::size_t nz = cost.size();
-  std::vector<std::size_t> kept(ranks + 1, nz);
-  kept[0] = 0;
-  for (std::size_t r = 1; r < ranks; ++r) {
-    const double c = std::floor((slab_z_[r] - frame_.bz) / frame_.cs + 0.5);
-    const std::size_t at = c <= 0.0 ? 0 : std::min(nz, static_cast<std::size_t>(c));
-    kept[r] = std::clamp(at, kept[r - 1], nz);
+std::size_t Halo::node_of(std::uint64_t cy, std::uint64_t cz, std::size_t depth) const {
+  std::size_t k = 0;
+  while (nodes_[k].ranks > 1 && nodes_[k].depth < depth) {
+    const Node& n = nodes_[k];
+    k = (n.axis == 0 ? cz : cy) < n.cut ? n.lower : n.upper;
   }
-  double total = 0.0, worst = 0.0;
-  for (std::size_t r = 0; r < ranks; ++r) {
-    double mine = 0.0;
-    for (std::size_t c = kept[r]; c < kept[r + 1]; ++c) mine += cost[c];
-    total += mine, worst = std::max(worst, mine);
+  return k;
+}
+
+void Halo::pass_box_down(const Node& n) {
+  Tile lo = n.box, hi = n.box;
+  (n.axis == 0 ? lo.z1 : lo.y1) = n.cut;
+  (n.axis == 0 ? hi.z0 : hi.y0) = n.cut;
+  nodes_[n.lower].box = lo;
+  nodes_[n.upper].box = hi;
+}
+
+void Halo::lay_tiles() {
+  for (const Node& n : nodes_)
+    if (n.ranks == 1) tiles_[n.first_rank] = n.box;
+}
+
+template <class Fill>
+void Halo::bisect(Fill&& fill) {
+  nodes_[0].box = Tile{0, frame_.ncy, 0, frame_.ncz};
+  std::vector<std::size_t> level, offsets;
+  std::vector<double> histogram;
+  for (std::size_t depth = 0; depth < depth_; ++depth) {
+    level.clear();
+    offsets.assign(1, 0);
+    for (std::size_t k = 0; k < nodes_.size(); ++k) {
+      Node& n = nodes_[k];
+      if (n.depth != depth || n.ranks == 1) continue;
+      const std::uint64_t ny = n.box.y1 - n.box.y0, nz = n.box.z1 - n.box.z0;
+      n.axis = nz >= ny ? 0 : 1;
+      level.push_back(k);
+      offsets.push_back(offsets.back() + (n.axis == 0 ? nz : ny));
+    }
+    histogram.assign(offsets.back(), 0.0);
+    fill(level, offsets, histogram);
+    for (std::size_t q = 0; q < level.size(); ++q) {
+      Node& n = nodes_[level[q]];
+      const double share = static_cast<double>(n.ranks / 2) / static_cast<double>(n.ranks);
+      const double shares[2] = {share, 1.0 - share};
+      const auto bounds = par::split_by_shares(
+          std::span(histogram).subspan(offsets[q], offsets[q + 1] - offsets[q]), shares);
+      const std::uint64_t lower = n.axis == 0 ? n.box.z0 : n.box.y0;
+      n.cut = lower + bounds[1];
+      n.at = (n.axis == 0 ? frame_.bz : frame_.by) + static_cast<double>(n.cut) * frame_.cs;
+      pass_box_down(n);
+    }
   }
-  if (!(total > 0.0) || worst > (1.0 + kImbalanceBound) * total / static_cast<double>(ranks))
-    return false;
-  bounds_ = std::move(kept);
+  lay_tiles();
+  cut_ = true;
+}
+
+bool Halo::place_kept_cuts() {
+  if (!cut_) return false;
+  nodes_[0].box = Tile{0, frame_.ncy, 0, frame_.ncz};
+  for (Node& n : nodes_) {
+    if (n.ranks == 1) continue;
+    const double origin = n.axis == 0 ? frame_.bz : frame_.by;
+    const std::uint64_t lo = n.axis == 0 ? n.box.z0 : n.box.y0;
+    const std::uint64_t hi = n.axis == 0 ? n.box.z1 : n.box.y1;
+    const double c = std::floor((n.at - origin) / frame_.cs + 0.5);
+    n.cut = std::clamp(c <= 0.0 ? std::uint64_t{0} : static_cast<std::uint64_t>(std::min(c, 1e18)),
+                       lo, hi);
+    pass_box_down(n);
+  }
+  lay_tiles();
   return true;
+}
+
+bool Halo::within_bound(const std::vector<double>& cost) const {
+  double total = 0.0, worst = 0.0;
+  for (const double c : cost) total += c, worst = std::max(worst, c);
+  return total > 0.0 && worst <= (1.0 + kImbalanceBound) * total / static_cast<double>(cost.size());
 }
 
 void Halo::assign_all(const Particles& P) {
@@ -199,15 +276,34 @@ void Halo::assign_all(const Particles& P) {
   known_flag_.assign(n, 1);
   const auto frame = CellFrame::of(box_of(P, mirrors_, reach_, known_), reach_ / 2.0);
   frame_ = frame ? *frame : CellFrame{};
-  std::vector<double> count(frame_.ncz, 0.0);
-  for (std::size_t i = 0; i < n; ++i) count[frame_.cell_z(P.z[i])] += 1.0;
-  split(count);
+  // Every rank holds every particle: the histograms need no reduction.
+  bisect([&](const std::vector<std::size_t>& level, const std::vector<std::size_t>& offsets,
+             std::vector<double>& histogram) {
+    add_to_histograms(P, known_, 1.0, level, offsets, histogram);
+  });
   timed_ = false;
   const auto me = static_cast<std::size_t>(comm_.rank());
   owned_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint64_t c = frame_.cell_z(P.z[i]);
-    if (c >= bounds_[me] && c < bounds_[me + 1]) owned_.push_back(static_cast<std::uint32_t>(i));
+  for (std::size_t i = 0; i < n; ++i)
+    if (tiles_[me].holds(frame_.cell_y(P.y[i]), frame_.cell_z(P.z[i])))
+      owned_.push_back(static_cast<std::uint32_t>(i));
+}
+
+void Halo::add_to_histograms(const Particles& P, const std::vector<std::uint32_t>& list,
+                             double weight, const std::vector<std::size_t>& level,
+                             const std::vector<std::size_t>& offsets,
+                             std::vector<double>& histogram) const {
+  if (level.empty()) return;
+  const std::size_t depth = nodes_[level[0]].depth;
+  std::vector<std::ptrdiff_t> slot(nodes_.size(), -1);
+  for (std::size_t q = 0; q < level.size(); ++q) slot[level[q]] = static_cast<std::ptrdiff_t>(q);
+  for (const std::uint32_t i : list) {
+    const std::uint64_t cy = frame_.cell_y(P.y[i]), cz = frame_.cell_z(P.z[i]);
+    const std::size_t k = node_of(cy, cz, depth);
+    if (slot[k] < 0) continue;
+    const Node& n = nodes_[k];
+    const std::uint64_t at = n.axis == 0 ? cz - n.box.z0 : cy - n.box.y0;
+    histogram[offsets[static_cast<std::size_t>(slot[k])] + at] += weight;
   }
 }
 
@@ -224,59 +320,75 @@ std::optional<CellFrame> Halo::exchange(Particles& P, Rates& R, Constitutive& mo
       CellFrame::of({box[0], box[1], box[2], -box[3], -box[4], -box[5]}, reach_ / 2.0);
   if (!frame) return std::nullopt;
   frame_ = *frame;
-  // 2. The columns' particle counts and the ranks' timings (sums of integers and of one
-  // non-zero term each: exact), then the slabs.
-  const std::size_t nz = frame_.ncz;
-  std::vector<double> tally(nz + 2 * ranks, 0.0);
-  for (const std::uint32_t i : owned_) tally[frame_.cell_z(P.z[i])] += 1.0;
-  tally[nz + me] = busy_s;
-  tally[nz + ranks + me] = static_cast<double>(owned_.size());
+  // 2. The last cuts in this frame, how many of this rank's particles each of their tiles
+  // holds, and the ranks' timings: sums of integers and of one non-zero term each, exact, so
+  // that every rank takes the same decisions from them.
+  const bool kept = place_kept_cuts();
+  std::vector<double> tally(ranks * ranks + 2 * ranks, 0.0);
+  if (kept)
+    for (const std::uint32_t i : owned_)
+      tally[ranks *
+                nodes_[node_of(frame_.cell_y(P.y[i]), frame_.cell_z(P.z[i]), depth_)].first_rank +
+            me] += 1.0;
+  double* busy = tally.data() + ranks * ranks;
+  double* count = busy + ranks;
+  busy[me] = busy_s;
+  count[me] = static_cast<double>(owned_.size());
   comm_.sum_in_place(tally);
   bool every_rank_timed = true;
-  for (std::size_t r = 0; r < ranks; ++r) every_rank_timed = every_rank_timed && tally[nz + r] > 0;
-  std::vector<double> cost(tally.begin(), tally.begin() + static_cast<std::ptrdiff_t>(nz));
+  for (std::size_t r = 0; r < ranks; ++r) every_rank_timed = every_rank_timed && busy[r] > 0;
+  std::vector<double> per_particle(ranks, 1.0);
   if (every_rank_timed) {
-    // Timings are halved into the last ones' (noise); a column costs its particles times the
-    // time per particle of the rank whose slab held it.
-    std::vector<double> per_particle(ranks, 0.0);
+    // Timings are halved into the last ones' (noise).
     double mean = 0.0, all = 0.0;
     for (std::size_t r = 0; r < ranks; ++r) {
-      busy_s_[r] = timed_ ? 0.5 * (busy_s_[r] + tally[nz + r]) : tally[nz + r];
-      owned_count_[r] = tally[nz + ranks + r];
+      busy_s_[r] = timed_ ? 0.5 * (busy_s_[r] + busy[r]) : busy[r];
+      owned_count_[r] = count[r];
       mean += busy_s_[r], all += owned_count_[r];
     }
     mean = all > 0 ? mean / all : 0.0;
     for (std::size_t r = 0; r < ranks; ++r)
-      per_particle[r] = owned_count_[r] > 0 ? busy_s_[r] / owned_count_[r] : mean;
-    for (std::size_t c = 0; c < nz; ++c) {
-      const double z = frame_.bz + (static_cast<double>(c) + 0.5) * frame_.cs;
-      const auto at = std::upper_bound(slab_z_.begin(), slab_z_.end(), z);
-      const std::size_t r =
-          at == slab_z_.begin() ? 0 : static_cast<std::size_t>(at - slab_z_.begin() - 1);
-      cost[c] *= per_particle[r];
-    }
+      per_particle[r] = owned_count_[r] > 0 && mean > 0 ? busy_s_[r] / owned_count_[r] / mean : 1.0;
     timed_ = true;
   }
-  if (!every_rank_timed || !keep_slabs(cost)) split(cost);
-  // 3. Each owned particle to every rank whose slab or halo holds it or an image of it.
+  bool keep = kept && every_rank_timed;
+  if (keep) {
+    std::vector<double> cost(ranks, 0.0);
+    for (std::size_t t = 0; t < ranks; ++t)
+      for (std::size_t r = 0; r < ranks; ++r) cost[t] += tally[ranks * t + r] * per_particle[r];
+    keep = within_bound(cost);
+  }
+  if (!keep) {
+    ++recuts_;
+    // A particle weighs its rank's time per particle in 1/1024 of the mean: an integer, so that
+    // the histograms' sums are exact.
+    const double weight = std::max(1.0, std::round(1024.0 * per_particle[me]));
+    bisect([&](const std::vector<std::size_t>& level, const std::vector<std::size_t>& offsets,
+               std::vector<double>& histogram) {
+      add_to_histograms(P, owned_, weight, level, offsets, histogram);
+      comm_.sum_in_place(histogram);
+    });
+  }
+  // 3. Each owned particle to every rank whose tile or halo holds it or an image of it.
   for (auto& s : send_) s.clear();
   const Record rec(P, R, Content::step);
-  std::vector<std::uint8_t> keep(n, 0);
+  std::vector<std::uint8_t> keep_flag(n, 0);
   for (const std::uint32_t i : owned_)
-    if (for_readers(P, i, [&](std::size_t r) { send_[r].push_back(i); })) keep[i] = 1;
+    if (for_readers(P, i, [&](std::size_t r) { send_[r].push_back(i); })) keep_flag[i] = 1;
   send_records(rec, models);
   sent_total_ += out_.size() / rec.width;
   for (std::size_t q = 0; q + rec.width <= in_.size(); q += rec.width)
-    keep[static_cast<std::size_t>(in_[q])] = 1;
+    keep_flag[static_cast<std::size_t>(in_[q])] = 1;
   // 4. What this rank knows and owns now.
-  known_flag_.swap(keep);
+  known_flag_.swap(keep_flag);
   known_.clear();
   owned_.clear();
+  const Tile& mine = tiles_[me];
   for (std::size_t i = 0; i < n; ++i) {
     if (!known_flag_[i]) continue;
     known_.push_back(static_cast<std::uint32_t>(i));
-    const std::uint64_t c = frame_.cell_z(P.z[i]);
-    if (c >= bounds_[me] && c < bounds_[me + 1]) owned_.push_back(static_cast<std::uint32_t>(i));
+    if (mine.holds(frame_.cell_y(P.y[i]), frame_.cell_z(P.z[i])))
+      owned_.push_back(static_cast<std::uint32_t>(i));
   }
   return frame_;
 }

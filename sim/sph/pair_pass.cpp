@@ -121,27 +121,50 @@ detail::PassContext PairPass::context(const CellList& C, std::size_t n, Rates& R
 }
 
 void PairPass::cover_all(const CellList& C) {
-  first_cell_ = 0, last_cell_ = C.occupied_cells();
+  covered_.assign(1, {0, C.occupied_cells()});
 }
 
-void PairPass::cover(const CellList& C, std::uint64_t key0, std::uint64_t key1) {
+void PairPass::cover(const CellList& C, std::uint64_t y0, std::uint64_t y1, std::uint64_t z0,
+                     std::uint64_t z1) {
   const CellGrid g = C.grid();
-  first_cell_ = static_cast<std::size_t>(std::lower_bound(g.cell_key, g.cell_key + g.ncells, key0) -
-                                         g.cell_key);
-  last_cell_ = static_cast<std::size_t>(std::lower_bound(g.cell_key, g.cell_key + g.ncells, key1) -
-                                        g.cell_key);
+  const auto ny = static_cast<std::uint64_t>(g.ncy), nx = static_cast<std::uint64_t>(g.ncx);
+  auto first_at_or_after = [&](std::uint64_t key) {
+    return static_cast<std::size_t>(std::lower_bound(g.cell_key, g.cell_key + g.ncells, key) -
+                                    g.cell_key);
+  };
+  covered_.clear();
+  for (std::uint64_t cz = z0; cz < z1 && y0 < y1; ++cz) {
+    const std::size_t a = first_at_or_after((cz * ny + y0) * nx);
+    const std::size_t b = first_at_or_after((cz * ny + y1) * nx);
+    if (a == b) continue;
+    if (!covered_.empty() && covered_.back().second == a)
+      covered_.back().second = b;  // a whole-width tile: the columns join
+    else
+      covered_.emplace_back(a, b);
+  }
 }
 
 template <bool Str, bool AS, bool XS, bool KC, bool GS>
 void PairPass::gather(const CellList& C, std::size_t n, Rates& R) {
-  const std::size_t first = first_cell_, last = last_cell_;
   const detail::PassContext ctx = context(C, n, R);
   const bool simd = detail::have_avx2();
+  // One range (one rank, or a tile as wide as the frame) is looped over directly; several are
+  // flattened first.
+  const bool one_range = covered_.size() == 1;
+  if (!one_range) {
+    covered_cells_.clear();
+    for (const auto& [a, b] : covered_)
+      for (std::size_t c = a; c < b; ++c) covered_cells_.push_back(static_cast<std::uint32_t>(c));
+  }
+  const std::size_t first = one_range ? covered_[0].first : 0;
+  const std::size_t last = one_range ? covered_[0].second : covered_cells_.size();
+  const std::uint32_t* cells = covered_cells_.data();
 #pragma omp parallel num_threads(terms_.threads)
   {
     auto& nb = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(dynamic, 32)
-    for (std::size_t c = first; c < last; ++c) {
+    for (std::size_t k = first; k < last; ++k) {
+      const std::size_t c = one_range ? k : cells[k];
       if (simd)
         detail::gather_cell_avx2<Str, AS, XS, KC, GS>(ctx, c, nb);
       else

@@ -54,10 +54,11 @@ class PairPass {
   PairPass(PairPass&&) noexcept;
   PairPass& operator=(PairPass&&) noexcept;
 
-  // The cells whose particles' rates run() gathers: every occupied cell, or those of keys
-  // [key0, key1) (a rank's slab, halo.hpp). Either way every slot is packed.
+  // The cells whose particles' rates run() gathers: every occupied cell, or those of the
+  // columns [y0, y1) x [z0, z1) (a rank's tile, halo.hpp). Either way every slot is packed.
   void cover_all(const CellList& cells);
-  void cover(const CellList& cells, std::uint64_t key0, std::uint64_t key1);
+  void cover(const CellList& cells, std::uint64_t y0, std::uint64_t y1, std::uint64_t z0,
+             std::uint64_t z1);
   void run(bool strength, const Particles& particles, const PredictedState& predicted,
            const Ghosts& ghosts, const CellList& cells, const Driven& driven, Rates& rates);
 
@@ -93,8 +94,11 @@ class PairPass {
   std::vector<std::pair<std::size_t, std::size_t>> row_cache_;
   std::vector<std::uint8_t> row_count_;
   bool rows_cached_ = false;
-  std::vector<detail::Scratch> scratch_;        // per thread, neighbour lists
-  std::size_t first_cell_ = 0, last_cell_ = 0;  // the covered cells
+  std::vector<detail::Scratch> scratch_;  // per thread, neighbour lists
+  // The covered cells: ranges of occupied cells, one per z column of a tile (x runs fastest
+  // in a key, then y, so a column's y range is one range of keys).
+  std::vector<std::pair<std::size_t, std::size_t>> covered_;
+  std::vector<std::uint32_t> covered_cells_;  // flattened, when there are several ranges
 };
 
 }  // namespace hvi::sim::sph

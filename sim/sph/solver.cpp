@@ -202,8 +202,8 @@ class Solver::Impl {
     ghosts.clear();
     mirrors.add_ghosts(P, 2.0 * h, ghosts, known);
     cells.build(P, ghosts, known, frame);
-    const auto [k0, k1] = halo->own_keys();
-    pairs.cover(cells, k0, k1);
+    const Halo::Tile& tile = halo->own_tile();
+    pairs.cover(cells, tile.y0, tile.y1, tile.z0, tile.z1);
     constitutive.predict(P, rates, driven, half, predicted, &halo->known_flags());
     const bool strength = constitutive.has_strength();
     pairs.run(strength, P, predicted, ghosts, cells, driven, rates);
@@ -360,7 +360,7 @@ class Solver::Impl {
     shared_mine.clear();
     for (std::size_t k = 0; k < points.size(); ++k) {
       const SamplePoint& q = points[k];
-      if (q.follow ? !halo->owns(*q.follow) : halo->slab_of(q.z) != me) continue;
+      if (q.follow ? !halo->owns(*q.follow) : halo->tile_of(q.y, q.z) != me) continue;
       at(q, k);
       const PointSample& s = out[k];
       shared_mine.insert(shared_mine.end(),
@@ -522,6 +522,16 @@ bool Solver::distributed() const {
 }
 std::size_t Solver::halo_records_sent() const {
   return impl_->halo ? impl_->halo->sent_total() : 0;
+}
+std::vector<std::array<double, 4>> Solver::halo_tiles_m() const {
+  std::vector<std::array<double, 4>> out;
+  if (impl_->halo)
+    for (std::size_t r = 0; r < impl_->halo->tiles().size(); ++r)
+      out.push_back(impl_->halo->tile_m(r));
+  return out;
+}
+std::size_t Solver::halo_recuts() const {
+  return impl_->halo ? impl_->halo->recuts() : 0;
 }
 
 void Solver::save_state(io::Archive& a) const {

@@ -152,6 +152,10 @@ class Solver {
   // others in the steps' exchanges so far (0 when they are not).
   bool distributed() const;
   std::size_t halo_records_sent() const;
+  // Distributed: every rank's tile of the last step in metres ({y0, y1, z0, z1}, rank order)
+  // and how often the steps re-cut the tiles; empty and 0 when the particles are not.
+  std::vector<std::array<double, 4>> halo_tiles_m() const;
+  std::size_t halo_recuts() const;
   double time() const;
   std::size_t steps() const;
   std::size_t size() const;
@@ -173,7 +177,7 @@ class Solver {
   EnergyBudget energy() const;
   PointSample sample(double x, double y, double z) const;
   // sample() at each point, in their order. With distributed particles a collective (the same
-  // points on every rank): the rank whose slab holds a point (a followed particle's owner)
+  // points on every rank): the rank whose tile holds a point (a followed particle's owner)
   // samples it from its own particles and its halo, brought up to date first
   // (Halo::refresh), and every rank receives every sample; the bits are one rank's.
   std::vector<PointSample> sample(std::span<const SamplePoint> points);

@@ -5,6 +5,8 @@
 // another.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -140,6 +142,38 @@ TEST_F(MpiCli, DistributedParticlesGiveTheBitsOfOneRank) {
   const double halo = s2["exchange"]["halo_particles_per_step"].get<double>();
   EXPECT_GT(halo, 0.0);
   EXPECT_LT(halo, particles);
+}
+
+// The tiles of a recursive bisection (sim/sph/halo.hpp): 4 ranks cut the plane into 2 x 2,
+// whose halos reach across y as well as z, and give the bits of one rank. The tiles of the last
+// step (summary exchange.sph_tiles_m) cover the frame once.
+TEST_F(MpiCli, FourRanksTileThePlaneAndGiveTheBitsOfOneRank) {
+  const std::string plain = sets_ + " --set physics.kernel_correction=false";
+  const fs::path one = dir_ / "one", four = dir_ / "four";
+  ASSERT_EQ(run("run " + scene_ + plain + " --out " + one.string()).code, 0);
+  const Result r = mpirun(4, "run " + scene_ + plain + " --out " + four.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  expect_same_outputs(one, four);
+  const auto ex = nlohmann::json::parse(slurp(four / "summary.json"))["exchange"];
+  ASSERT_TRUE(ex.contains("sph_tiles_m")) << ex;
+  const auto tiles = ex["sph_tiles_m"].get<std::vector<std::array<double, 4>>>();
+  ASSERT_EQ(tiles.size(), 4u);
+  double y0 = tiles[0][0], y1 = tiles[0][1], z0 = tiles[0][2], z1 = tiles[0][3], area = 0.0;
+  std::vector<double> y_cuts, z_cuts;
+  for (const auto& t : tiles) {
+    EXPECT_LT(t[0], t[1]);
+    EXPECT_LT(t[2], t[3]);
+    y0 = std::min(y0, t[0]), y1 = std::max(y1, t[1]), z0 = std::min(z0, t[2]),
+    z1 = std::max(z1, t[3]);
+    area += (t[1] - t[0]) * (t[3] - t[2]);
+    y_cuts.push_back(t[0]), z_cuts.push_back(t[2]);
+  }
+  EXPECT_NEAR(area, (y1 - y0) * (z1 - z0), 1e-9 * area);  // no overlap, no gap
+  std::sort(y_cuts.begin(), y_cuts.end());
+  std::sort(z_cuts.begin(), z_cuts.end());
+  EXPECT_LT(y_cuts.front(), y_cuts.back()) << "no tile is cut across y";
+  EXPECT_LT(z_cuts.front(), z_cuts.back()) << "no tile is cut across z";
+  EXPECT_GE(ex["sph_recuts"].get<double>(), 1.0);
 }
 
 // A checkpoint of distributed particles is the whole state: a run stopped on one rank
