@@ -113,11 +113,9 @@ Halo::Halo(const par::Comm& comm, std::size_t particles, double h, const Mirrors
   send_.resize(ranks);
   // The tree's shape depends on the rank count alone: breadth first, a node's ranks halved.
   nodes_.push_back(Node{0, ranks, 0, 0, 0, 0, 0.0, 0, {}});
-  leaf_.assign(ranks, 0);
   for (std::size_t k = 0; k < nodes_.size(); ++k) {
     const Node n = nodes_[k];
     if (n.ranks == 1) {
-      leaf_[n.first_rank] = k;
       depth_ = std::max(depth_, n.depth);
       continue;
     }

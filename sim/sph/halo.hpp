@@ -156,10 +156,9 @@ class Halo {
   std::uint64_t halo_columns_ = 2;
   CellFrame frame_;
   std::vector<Node> nodes_;
-  std::vector<std::size_t> leaf_;  // rank -> node
-  std::size_t depth_ = 0;          // of the deepest leaf
-  bool cut_ = false;               // whether nodes_ hold cuts to keep
-  std::vector<Tile> tiles_;        // rank -> tile
+  std::size_t depth_ = 0;    // of the deepest leaf
+  bool cut_ = false;         // whether nodes_ hold cuts to keep
+  std::vector<Tile> tiles_;  // rank -> tile
   std::vector<double> busy_s_, owned_count_;
   bool timed_ = false;
   std::vector<std::uint32_t> owned_, known_;
