@@ -102,7 +102,7 @@ TEST_F(MpiCli, RunIsBitIdenticalOnOneTwoAndThreeRanks) {
   EXPECT_EQ(s3["ranks"], 3);
   // The exchange is measured (par::Traffic): bytes and calls a step, the halo's particle
   // records; one rank moves nothing and reports nothing. The corrected pass's halo is 4 cells
-  // deep: on 3 ranks this coarse scene's slabs are thinner than that, so a particle goes to
+  // deep: on 3 ranks this coarse scene's tiles are thinner than that, so a particle goes to
   // more ranks than on 2.
   EXPECT_FALSE(nlohmann::json::parse(slurp(one / "summary.json")).contains("exchange"));
   const double per_step2 = s2["exchange"]["bytes_per_step"].get<double>();
@@ -119,11 +119,11 @@ TEST_F(MpiCli, RunIsBitIdenticalOnOneTwoAndThreeRanks) {
   EXPECT_FALSE(fs::exists(two / "checkpoint.h5"));
 }
 
-// The particles are distributed (sim/sph/halo.hpp): each rank owns the particles of a slab of
+// The particles are distributed (sim/sph/halo.hpp): each rank owns the particles of a tile of
 // cells and receives a halo 2 cells deep (4 with the kernel correction, the test above). Without
 // the correction: 1 rank, 2 ranks of 2 threads and 3 ranks give the same outputs, and 2 ranks
-// send each other a part of the particles a step. On 3 ranks this coarse scene has slabs a few
-// cells wide, so a rank's halo reaches past its neighbours' slabs.
+// send each other a part of the particles a step. On 3 ranks this coarse scene has tiles a few
+// cells wide, so a rank's halo reaches past its neighbours' tiles.
 TEST_F(MpiCli, DistributedParticlesGiveTheBitsOfOneRank) {
   const std::string plain = sets_ + " --set physics.kernel_correction=false";
   const fs::path one = dir_ / "one", two = dir_ / "two", three = dir_ / "three";
@@ -237,9 +237,10 @@ TEST_F(MpiCli, CheckpointOfTwoRanksContinuesOnOne) {
     EXPECT_EQ(slurp(whole / f), slurp(parts / f)) << f;
 }
 
-// Gauges inside the particles on every rank's slab: fixed probes at several heights z (the
-// slabs' axis), a probe that follows the material and a sensor whose faces the particles give.
-// Each is sampled by the rank whose slab holds it, from its halo brought up to date
+// Gauges inside the particles on every rank's tile: fixed probes at several points (y, z) up to
+// the far corner of the particles (where the third rank's tile lies), a probe that follows the
+// material and a sensor whose faces the particles give. Each is sampled by the rank whose tile
+// holds it, from its halo brought up to date
 // (sph::Solver::sample), and the energy sums take every rank's terms in particle order: no
 // gathering of the particles, and the gauges of one rank, bit for bit, on two and three.
 TEST_F(MpiCli, GaugesInTheParticlesAreSampledWhereTheirSlabIs) {
@@ -261,6 +262,12 @@ z_m = 0.004
 id = "z6"
 x_m = 0.0005
 y_m = 0.003
+z_m = 0.0055
+
+[[probes]]
+id = "y6"
+x_m = 0.0
+y_m = 0.0055
 z_m = 0.0055
 
 [[probes]]
@@ -290,7 +297,7 @@ z_m = 0.005
       if (g["id"] == id) return g;
     return nlohmann::json{};
   };
-  for (const char* id : {"z2", "z4", "z6", "follows"}) {
+  for (const char* id : {"z2", "z4", "z6", "y6", "follows"}) {
     const auto g = gauge(id);
     EXPECT_EQ(g["source"], "sph") << id << ": " << g;
     EXPECT_GT(g["peak_pressure_pa"].get<double>(), 0.0) << id << ": " << g;
