@@ -18,7 +18,8 @@
 //   m = a + (b - a) / 2, by a cut across the node's longer axis (z on a tie) that gives each
 //   side the share of the node's cost its ranks make up (a particle costs its rank's measured
 //   time per particle; par::split_by_shares). The tiles are re-cut when the costliest passes
-//   the mean by more than 5 %. Two ranks cut once across z: the slabs of sessions 17-19.
+//   the mean by more than 5 %. Two ranks cut once across the longer axis: across z, the slabs
+//   of sessions 17-19, on the bundled scenes.
 // - Rank r knows, besides its own, every particle that lies, or has a mirror image (the ghosts
 //   of mirrors.hpp) that lies, in its tile widened by d columns on each in-plane side: d = 2,
 //   the 2h support in cells of h, or 4 with the kernel correction (its moments read the

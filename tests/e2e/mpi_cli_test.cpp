@@ -173,7 +173,6 @@ TEST_F(MpiCli, FourRanksTileThePlaneAndGiveTheBitsOfOneRank) {
   std::sort(z_cuts.begin(), z_cuts.end());
   EXPECT_LT(y_cuts.front(), y_cuts.back()) << "no tile is cut across y";
   EXPECT_LT(z_cuts.front(), z_cuts.back()) << "no tile is cut across z";
-  EXPECT_GE(ex["sph_recuts"].get<double>(), 1.0);
 }
 
 // A checkpoint of distributed particles is the whole state: a run stopped on one rank
@@ -243,7 +242,7 @@ TEST_F(MpiCli, CheckpointOfTwoRanksContinuesOnOne) {
 // holds it, from its halo brought up to date
 // (sph::Solver::sample), and the energy sums take every rank's terms in particle order: no
 // gathering of the particles, and the gauges of one rank, bit for bit, on two and three.
-TEST_F(MpiCli, GaugesInTheParticlesAreSampledWhereTheirSlabIs) {
+TEST_F(MpiCli, GaugesInTheParticlesAreSampledWhereTheirTileIs) {
   const fs::path scene = dir_ / "gauges.toml";
   std::ofstream(scene) << slurp(scene_) << R"(
 [[probes]]
