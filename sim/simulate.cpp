@@ -402,10 +402,10 @@ SimulationSummary simulate(const Scene& scene, const SimulateOptions& options) {
                                   : model.fe ? model.fe->steps() - fe_steps0
                                              : 0;
     if (run_steps > 0) ex.bytes_per_step = ex.bytes / static_cast<double>(run_steps);
-    if (model.sph && model.sph->distributed() && run_steps > 0)
-      ex.halo_particles_per_step = comm.sum(static_cast<double>(model.sph->halo_records_sent())) /
-                                   static_cast<double>(run_steps);
     if (model.sph && model.sph->distributed()) {
+      if (run_steps > 0)
+        ex.halo_particles_per_step = comm.sum(static_cast<double>(model.sph->halo_records_sent())) /
+                                     static_cast<double>(run_steps);
       ex.sph_tiles_m = model.sph->halo_tiles_m();
       ex.sph_recuts = static_cast<double>(model.sph->halo_recuts());
     }

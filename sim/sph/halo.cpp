@@ -128,13 +128,13 @@ Halo::Halo(const par::Comm& comm, std::size_t particles, double h, const Mirrors
   tiles_.assign(ranks, Tile{});
 }
 
-int Halo::columns(const MirrorAxis& axis, double u, double origin, std::uint64_t n,
-                  std::uint64_t* out) const {
+int Halo::columns(const MirrorAxis& axis, double u, bool along_y, std::uint64_t* out) const {
   AxisImage img[16];
   const int count = axis_images(axis, u, reach_, img);
-  for (int a = 0; a < count; ++a)
-    out[a] = std::min(
-        static_cast<std::uint64_t>((img[a].sign * u + img[a].offset - origin) / frame_.cs), n - 1);
+  for (int a = 0; a < count; ++a) {
+    const double at = img[a].sign * u + img[a].offset;
+    out[a] = along_y ? frame_.cell_y(at) : frame_.cell_z(at);
+  }
   return count;
 }
 
@@ -143,8 +143,8 @@ bool Halo::for_readers(const Particles& P, std::size_t i, F&& to) const {
   const auto ranks = static_cast<std::size_t>(comm_.size());
   const auto me = static_cast<std::size_t>(comm_.rank());
   std::uint64_t ycol[16], zcol[16];
-  const int ny = columns(mirrors_.y, P.y[i], frame_.by, frame_.ncy, ycol);
-  const int nz = columns(mirrors_.z, P.z[i], frame_.bz, frame_.ncz, zcol);
+  const int ny = columns(mirrors_.y, P.y[i], true, ycol);
+  const int nz = columns(mirrors_.z, P.z[i], false, zcol);
   const std::uint64_t d = halo_columns_;
   auto any_in = [](const std::uint64_t* c, int nc, std::uint64_t lo, std::uint64_t hi) {
     for (int a = 0; a < nc; ++a)
@@ -184,8 +184,7 @@ std::size_t Halo::tile_of(double y, double z) const {
     return !(c > 0.0) ? std::uint64_t{0}
                       : std::min(n - 1, static_cast<std::uint64_t>(std::min(c, 1e18)));
   };
-  return nodes_[node_of(column(y, frame_.by, frame_.ncy), column(z, frame_.bz, frame_.ncz), depth_)]
-      .first_rank;
+  return rank_of(column(y, frame_.by, frame_.ncy), column(z, frame_.bz, frame_.ncz));
 }
 
 std::size_t Halo::node_of(std::uint64_t cy, std::uint64_t cz, std::size_t depth) const {
@@ -199,8 +198,8 @@ std::size_t Halo::node_of(std::uint64_t cy, std::uint64_t cz, std::size_t depth)
 
 void Halo::pass_box_down(const Node& n) {
   Tile lo = n.box, hi = n.box;
-  (n.axis == 0 ? lo.z1 : lo.y1) = n.cut;
-  (n.axis == 0 ? hi.z0 : hi.y0) = n.cut;
+  lo.to(n.axis) = n.cut;
+  hi.from(n.axis) = n.cut;
   nodes_[n.lower].box = lo;
   nodes_[n.upper].box = hi;
 }
@@ -221,10 +220,9 @@ void Halo::bisect(Fill&& fill) {
     for (std::size_t k = 0; k < nodes_.size(); ++k) {
       Node& n = nodes_[k];
       if (n.depth != depth || n.ranks == 1) continue;
-      const std::uint64_t ny = n.box.y1 - n.box.y0, nz = n.box.z1 - n.box.z0;
-      n.axis = nz >= ny ? 0 : 1;
+      n.axis = n.box.to(0) - n.box.from(0) >= n.box.to(1) - n.box.from(1) ? 0 : 1;
       level.push_back(k);
-      offsets.push_back(offsets.back() + (n.axis == 0 ? nz : ny));
+      offsets.push_back(offsets.back() + n.box.to(n.axis) - n.box.from(n.axis));
     }
     histogram.assign(offsets.back(), 0.0);
     fill(level, offsets, histogram);
@@ -234,9 +232,8 @@ void Halo::bisect(Fill&& fill) {
       const double shares[2] = {share, 1.0 - share};
       const auto bounds = par::split_by_shares(
           std::span(histogram).subspan(offsets[q], offsets[q + 1] - offsets[q]), shares);
-      const std::uint64_t lower = n.axis == 0 ? n.box.z0 : n.box.y0;
-      n.cut = lower + bounds[1];
-      n.at = (n.axis == 0 ? frame_.bz : frame_.by) + static_cast<double>(n.cut) * frame_.cs;
+      n.cut = n.box.from(n.axis) + bounds[1];
+      n.at = origin(n.axis) + static_cast<double>(n.cut) * frame_.cs;
       pass_box_down(n);
     }
   }
@@ -249,12 +246,9 @@ bool Halo::place_kept_cuts() {
   nodes_[0].box = Tile{0, frame_.ncy, 0, frame_.ncz};
   for (Node& n : nodes_) {
     if (n.ranks == 1) continue;
-    const double origin = n.axis == 0 ? frame_.bz : frame_.by;
-    const std::uint64_t lo = n.axis == 0 ? n.box.z0 : n.box.y0;
-    const std::uint64_t hi = n.axis == 0 ? n.box.z1 : n.box.y1;
-    const double c = std::floor((n.at - origin) / frame_.cs + 0.5);
+    const double c = std::floor((n.at - origin(n.axis)) / frame_.cs + 0.5);
     n.cut = std::clamp(c <= 0.0 ? std::uint64_t{0} : static_cast<std::uint64_t>(std::min(c, 1e18)),
-                       lo, hi);
+                       n.box.from(n.axis), n.box.to(n.axis));
     pass_box_down(n);
   }
   lay_tiles();
@@ -300,7 +294,7 @@ void Halo::add_to_histograms(const Particles& P, const std::vector<std::uint32_t
     const std::size_t k = node_of(cy, cz, depth);
     if (slot[k] < 0) continue;
     const Node& n = nodes_[k];
-    const std::uint64_t at = n.axis == 0 ? cz - n.box.z0 : cy - n.box.y0;
+    const std::uint64_t at = (n.axis == 0 ? cz : cy) - n.box.from(n.axis);
     histogram[offsets[static_cast<std::size_t>(slot[k])] + at] += weight;
   }
 }
@@ -325,9 +319,7 @@ std::optional<CellFrame> Halo::exchange(Particles& P, Rates& R, Constitutive& mo
   std::vector<double> tally(ranks * ranks + 2 * ranks, 0.0);
   if (kept)
     for (const std::uint32_t i : owned_)
-      tally[ranks *
-                nodes_[node_of(frame_.cell_y(P.y[i]), frame_.cell_z(P.z[i]), depth_)].first_rank +
-            me] += 1.0;
+      tally[ranks * rank_of(frame_.cell_y(P.y[i]), frame_.cell_z(P.z[i])) + me] += 1.0;
   double* busy = tally.data() + ranks * ranks;
   double* count = busy + ranks;
   busy[me] = busy_s;

@@ -83,6 +83,11 @@ class Halo {
     bool holds(std::uint64_t cy, std::uint64_t cz) const {
       return cy >= y0 && cy < y1 && cz >= z0 && cz < z1;
     }
+    // The range along axis 0 (z) or 1 (y): [from, to).
+    std::uint64_t& from(int axis) { return axis == 0 ? z0 : y0; }
+    std::uint64_t& to(int axis) { return axis == 0 ? z1 : y1; }
+    std::uint64_t from(int axis) const { return axis == 0 ? z0 : y0; }
+    std::uint64_t to(int axis) const { return axis == 0 ? z1 : y1; }
   };
   // Whether this rank owns particle i; the rank whose tile holds the point (y, z) (the nearest
   // tile for a point outside the frame).
@@ -107,10 +112,9 @@ class Halo {
   std::array<double, 4> tile_m(std::size_t r) const;
 
  private:
-  // The y or z columns of particle i and of its mirror images (identity first); returns the
-  // count.
-  int columns(const MirrorAxis& axis, double u, double origin, std::uint64_t n,
-              std::uint64_t* out) const;
+  // The y (along_y) or z columns of coordinate u and of its mirror images across `axis`
+  // (identity first); returns the count.
+  int columns(const MirrorAxis& axis, double u, bool along_y, std::uint64_t* out) const;
   // Calls to(r) for every other rank r whose tile or halo holds owned particle i or an image of
   // it; returns whether this rank's does.
   template <class F>
@@ -133,6 +137,11 @@ class Halo {
   // The node whose box holds column (cy, cz), descending no deeper than `depth`; the boxes of
   // a node's children from its cut column; the leaves' boxes as the ranks' tiles.
   std::size_t node_of(std::uint64_t cy, std::uint64_t cz, std::size_t depth) const;
+  std::size_t rank_of(std::uint64_t cy, std::uint64_t cz) const {
+    return nodes_[node_of(cy, cz, depth_)].first_rank;
+  }
+  // The frame's first coordinate along axis 0 (z) or 1 (y).
+  double origin(int axis) const { return axis == 0 ? frame_.bz : frame_.by; }
   void pass_box_down(const Node& n);
   void lay_tiles();
   // The last cuts placed in this step's frame; kept unless the costliest rank's cost passes

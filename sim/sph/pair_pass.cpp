@@ -142,20 +142,20 @@ void PairPass::cover(const CellList& C, std::uint64_t y0, std::uint64_t y1, std:
     else
       covered_.emplace_back(a, b);
   }
+  // Several ranges are flattened for the gather's one parallel loop.
+  covered_cells_.clear();
+  if (covered_.size() > 1)
+    for (const auto& [a, b] : covered_)
+      for (std::size_t c = a; c < b; ++c) covered_cells_.push_back(static_cast<std::uint32_t>(c));
 }
 
 template <bool Str, bool AS, bool XS, bool KC, bool GS>
 void PairPass::gather(const CellList& C, std::size_t n, Rates& R) {
   const detail::PassContext ctx = context(C, n, R);
   const bool simd = detail::have_avx2();
-  // One range (one rank, or a tile as wide as the frame) is looped over directly; several are
-  // flattened first.
+  // One range (one rank, or a tile as wide as the frame) is looped over directly; several
+  // through their flattened list (cover).
   const bool one_range = covered_.size() == 1;
-  if (!one_range) {
-    covered_cells_.clear();
-    for (const auto& [a, b] : covered_)
-      for (std::size_t c = a; c < b; ++c) covered_cells_.push_back(static_cast<std::uint32_t>(c));
-  }
   const std::size_t first = one_range ? covered_[0].first : 0;
   const std::size_t last = one_range ? covered_[0].second : covered_cells_.size();
   const std::uint32_t* cells = covered_cells_.data();
